@@ -1,0 +1,33 @@
+"""Where meshes come from: analytic shapes with exact thickness, and mesh files checked on entry.
+
+This is the first stage of the data flow (analytic -> distortions -> thickness -> metrics ->
+reports); it imports from no other package of the project.
+"""
+
+from .bounding_box_diagonal import bounding_box_diagonal
+from .check_mesh import MeshError, check_mesh, is_closed, signed_volume
+from .ellipsoid import ellipsoid, ellipsoid_closest_point, ellipsoid_thickness
+from .facet_truth import facet_truth
+from .load_mesh import load_mesh
+from .sphere import sphere, sphere_thickness
+from .torus import torus, torus_thickness
+from .shape import SHAPES, make_shape
+
+__all__ = [
+    "MeshError",
+    "SHAPES",
+    "bounding_box_diagonal",
+    "check_mesh",
+    "ellipsoid",
+    "ellipsoid_closest_point",
+    "ellipsoid_thickness",
+    "facet_truth",
+    "is_closed",
+    "load_mesh",
+    "make_shape",
+    "signed_volume",
+    "sphere",
+    "sphere_thickness",
+    "torus",
+    "torus_thickness",
+]

@@ -1,0 +1,78 @@
+"""Coerce and validate a triangle mesh where it enters the project."""
+
+import warnings
+
+import numpy as np
+
+
+class MeshError(ValueError):
+    """A mesh that the estimators cannot use; the message says what is wrong and how to fix it."""
+
+
+def check_mesh(V, F, *, reorient=True):
+    """Coerce ``(V, F)`` to float64 / int64 arrays and check them.
+
+    Parameters
+    ----------
+    V : (nv, 3) array_like of float
+        Vertex positions.
+    F : (nf, 3) array_like of int
+        Triangle vertex indices.
+    reorient : bool
+        When the mesh is closed and encloses a negative volume (inside-out), flip every
+        facet and warn. Open meshes and triangle soups are left as they are.
+
+    Returns
+    -------
+    V : (nv, 3) float64
+    F : (nf, 3) int64
+
+    Raises
+    ------
+    MeshError
+        No vertices or faces, faces that are not triangles, indices out of range,
+        non-finite coordinates.
+    """
+    V = np.asarray(V, dtype=np.float64)
+    F = np.asarray(F)
+    if V.ndim != 2 or V.shape[1] != 3 or len(V) == 0:
+        raise MeshError(f"vertices must be an (n, 3) array with n > 0, got shape {V.shape}")
+    if F.size == 0:
+        raise MeshError("the mesh has no faces: give at least one triangle")
+    if F.ndim != 2 or F.shape[1] != 3:
+        raise MeshError(
+            f"faces must be triangles, an (m, 3) array, got shape {F.shape}: "
+            "triangulate the mesh first"
+        )
+    if not np.issubdtype(F.dtype, np.integer):
+        if not np.all(np.equal(np.mod(F, 1), 0)):
+            raise MeshError("face indices must be integers")
+    F = F.astype(np.int64)
+    if F.min() < 0 or F.max() >= len(V):
+        raise MeshError(
+            f"face indices must lie in [0, {len(V) - 1}], found {F.min()} to {F.max()}"
+        )
+    if not np.all(np.isfinite(V)):
+        bad = int(np.count_nonzero(~np.all(np.isfinite(V), axis=1)))
+        raise MeshError(f"{bad} vertices have non-finite (NaN or inf) coordinates")
+    if reorient and signed_volume(V, F) < 0 and is_closed(F):
+        warnings.warn(
+            "the mesh is closed but inside-out (negative volume): facets were reoriented",
+            stacklevel=2,
+        )
+        F = F[:, ::-1].copy()
+    return V, F
+
+
+def signed_volume(V, F):
+    """Volume enclosed by a closed mesh, positive when its facets face outward."""
+    a, b, c = V[F[:, 0]], V[F[:, 1]], V[F[:, 2]]
+    centre = V.mean(axis=0)
+    return float(np.einsum("ij,ij->", a - centre, np.cross(b - centre, c - centre)) / 6.0)
+
+
+def is_closed(F):
+    """Whether every undirected edge is shared by exactly two facets."""
+    edges = np.sort(F[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
+    _, counts = np.unique(edges, axis=0, return_counts=True)
+    return bool(np.all(counts == 2))
