@@ -4,6 +4,7 @@ This is the first stage of the data flow (analytic -> distortions -> thickness -
 reports); it imports from no other package of the project.
 """
 
+from .atomic_output import atomic_output
 from .bounding_box_diagonal import bounding_box_diagonal
 from .check_mesh import MeshError, check_mesh, is_closed, signed_volume
 from .ellipsoid import ellipsoid, ellipsoid_closest_point, ellipsoid_thickness
@@ -16,6 +17,7 @@ from .shape import SHAPES, make_shape
 __all__ = [
     "MeshError",
     "SHAPES",
+    "atomic_output",
     "bounding_box_diagonal",
     "check_mesh",
     "ellipsoid",

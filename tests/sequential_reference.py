@@ -1,0 +1,64 @@
+"""Plain, one-item-at-a-time versions of the estimators' batched steps, for the tests."""
+
+import numpy as np
+
+
+def robust_distance_sequential(caster, D, Q, N, facets, k, d_max):
+    """Algorithm 3 of the paper, literally: one query, one candidate, one ray at a time."""
+    D_local, Q_local = caster.local(D), caster.local(Q)
+    t, visible = [], []
+    for q, n, facet in zip(Q_local, N, facets):
+        offsets = D_local - q
+        distance = np.sqrt(np.sum(offsets**2, axis=1))
+        j, total = 0, 0.0
+        for i in np.lexsort((np.arange(len(D_local)), distance)):
+            if offsets[i] @ n < 0:
+                continue
+            if caster.segments_clear_local(q[None], offsets[i][None], np.array([facet]), False)[0]:
+                j += 1
+                total += offsets[i] @ offsets[i]
+                if j == k:
+                    break
+            elif distance[i] >= d_max and j != 0:
+                break
+        t.append(np.sqrt(total / j) * caster.diagonal if j else np.nan)
+        visible.append(j)
+    return np.array(t), np.array(visible)
+
+
+def outlier_robust_mean_sequential(lengths):
+    """Mean of the valid lengths within one population standard deviation of their median."""
+    result = []
+    for row in lengths:
+        valid = row[~np.isnan(row)]
+        if len(valid) == 0:
+            result.append(np.nan)
+            continue
+        median, spread = np.median(valid), np.std(valid)
+        result.append(np.mean([x for x in valid if abs(x - median) <= spread]))
+    return np.array(result)
+
+
+def bilateral_pass_sequential(values, F):
+    """One bilateral pass over the vertex-sharing facet neighbourhood, facet by facet."""
+    neighbours = [set() for _ in range(len(F))]
+    by_vertex = {}
+    for f, face in enumerate(F):
+        for v in face:
+            by_vertex.setdefault(int(v), []).append(f)
+    for facets in by_vertex.values():
+        for f in facets:
+            neighbours[f].update(g for g in facets if g != f)
+    smoothed = np.empty(len(values))
+    for f in range(len(F)):
+        window = [g for g in sorted(neighbours[f]) if not np.isnan(values[g])]
+        differences = np.array([values[g] - values[f] for g in window])
+        sigma_r2 = np.sum(differences**2) / (len(window) + 1)
+        numerator, denominator = values[f], 1.0
+        for g, d in zip(window, differences):
+            range_weight = np.exp(-(d**2) / (2 * sigma_r2)) if sigma_r2 > 0 else 1.0
+            weight = np.exp(-1.0 / (2 * 0.5**2)) * range_weight
+            numerator += weight * values[g]
+            denominator += weight
+        smoothed[f] = numerator / denominator
+    return smoothed

@@ -1,0 +1,173 @@
+"""``thickness MESH``: both estimators on any mesh file, from the command line."""
+
+import argparse
+import sys
+import warnings
+from pathlib import Path
+
+import numpy as np
+from tqdm import tqdm
+
+from analytic import MeshError, atomic_output, load_mesh
+
+from .robust import robust
+from .sdf import sdf
+from .write_colored_ply import write_colored_ply
+
+METHODS = {"t": robust, "sdf": sdf}
+OUT_SUFFIXES = (".npy", ".csv")
+
+
+def build_parser():
+    parser = argparse.ArgumentParser(
+        prog="thickness",
+        description="Local thickness of a triangle mesh, per facet, as a radius: the robust "
+        "t of the paper and/or the Shape Diameter Function delta_SDF.",
+    )
+    parser.add_argument("mesh", type=Path, help="any mesh file trimesh reads (.obj .off .ply .stl ...)")
+    parser.add_argument("--method", choices=["t", "sdf", "both"], default="both",
+                        help="estimator (default: both)")
+    parser.add_argument("--seed", type=int, default=0, help="seed of the first run (default 0)")
+    parser.add_argument("--runs", type=int, default=1,
+                        help="average this many seeded runs (seed, seed+1, ...) and print the "
+                        "global instability (default 1)")
+    parser.add_argument("--out", type=Path,
+                        help="one value per facet in face order: .npy ((nf,), or (nf, 2) with "
+                        "columns t, sdf for --method both) or .csv (a column per method)")
+    parser.add_argument("--colored", type=Path,
+                        help="PLY coloured by thickness (viridis); with --method both, one file "
+                        "per method named STEM_t.ply and STEM_sdf.ply")
+    parser.add_argument("--threads", type=int, help="ray-casting threads (default: every core)")
+    t = parser.add_argument_group("t (robust thickness) parameters, Table 3 defaults")
+    t.add_argument("--n-tilde", type=float, default=1e5, help="normalised sampling size (1e5)")
+    t.add_argument("--m", type=float, default=72, help="patch size in facets for k (72)")
+    t.add_argument("--k", type=int, help="neighbours to average (overrides --m)")
+    t.add_argument("--k-over-n", type=float, help="hold k/n at this ratio")
+    t.add_argument("--t-rays", type=int, default=5, help="rays per round (5)")
+    t.add_argument("--t-cone-angle", type=float, default=25.0, help="first half-opening, degrees (25)")
+    t.add_argument("--step", type=float, default=2.0, help="half-opening decrease per round (2)")
+    t.add_argument("--tau", type=float, default=0.8, help="variation threshold (0.8)")
+    t.add_argument("--iterations", type=int, default=10, help="rounds after the first (10)")
+    t.add_argument("--d-max", type=float, default=0.2, help="search bound / bbox diagonal (0.2)")
+    s = parser.add_argument_group("delta_SDF parameters, Table 3 defaults")
+    s.add_argument("--sdf-rays", type=int, default=30, help="rays per facet (30)")
+    s.add_argument("--sdf-cone-angle", type=float, default=60.0, help="half-opening, degrees (60)")
+    s.add_argument("--smoothing-iterations", type=int, default=3, help="bilateral passes (3)")
+    return parser
+
+
+def main(argv=None):
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    try:
+        return _run(args)
+    except (MeshError, ValueError, OSError) as error:
+        print(f"thickness: error: {error}", file=sys.stderr)
+        return 2
+
+
+def _run(args):
+    if args.runs < 1:
+        raise ValueError(f"--runs must be at least 1, got {args.runs}")
+    if args.out is not None and args.out.suffix.lower() not in OUT_SUFFIXES:
+        raise ValueError(f"--out must end in .npy or .csv, got {args.out.name}")
+    if args.colored is not None and args.colored.suffix.lower() != ".ply":
+        raise ValueError(f"--colored must end in .ply, got {args.colored.name}")
+    if args.threads is not None:
+        if args.threads < 1:
+            raise ValueError(f"--threads must be at least 1, got {args.threads}")
+        import os
+
+        os.environ["THICKNESS_THREADS"] = str(args.threads)
+
+    with warnings.catch_warnings(record=True) as caught:
+        warnings.simplefilter("always")
+        V, F = load_mesh(args.mesh)
+    for warning in caught:
+        print(f"thickness: warning: {warning.message}", file=sys.stderr)
+
+    methods = ["t", "sdf"] if args.method == "both" else [args.method]
+    results = {}
+    for method in methods:
+        mean, info, instability = _estimate(method, V, F, args)
+        results[method] = mean
+        print(_summary(method, len(F), info, mean, instability, args.runs))
+
+    if args.out is not None:
+        _write_values(args.out, results)
+        print(f"wrote {args.out}")
+    if args.colored is not None:
+        for method, values in results.items():
+            path = args.colored
+            if len(results) > 1:
+                path = path.with_name(f"{path.stem}_{method}{path.suffix}")
+            low, high = write_colored_ply(path, V, F, values)
+            print(f"wrote {path} (viridis, {method} from {low:.6g} to {high:.6g})")
+    return 0
+
+
+def _estimate(method, V, F, args):
+    if method == "t":
+        parameters = dict(
+            n_tilde=args.n_tilde, m=args.m, k=args.k, k_over_n=args.k_over_n, rays=args.t_rays,
+            cone_angle=args.t_cone_angle, step=args.step, tau=args.tau,
+            iterations=args.iterations, d_max=args.d_max,
+        )
+    else:
+        parameters = dict(
+            rays=args.sdf_rays, cone_angle=args.sdf_cone_angle,
+            smoothing_iterations=args.smoothing_iterations,
+        )
+    runs, infos = [], []
+    seeds = range(args.seed, args.seed + args.runs)
+    for seed in tqdm(seeds, desc=f"{method}: runs", unit="run", disable=args.runs == 1):
+        values, info = METHODS[method](V, F, seed=seed, return_info=True, **parameters)
+        runs.append(values)
+        infos.append(info)
+    runs = np.array(runs)
+    mean = runs.mean(axis=0)
+    instability = None
+    if args.runs > 1:
+        with np.errstate(invalid="ignore", divide="ignore"):
+            local = runs.std(axis=0) / mean
+        instability = float(np.nanmean(local)) if np.isfinite(local).any() else float("nan")
+    info = dict(infos[0])
+    info["rays"] = sum(i["rays"] for i in infos)
+    info["seconds"] = sum(i["seconds"] for i in infos)
+    return mean, info, instability
+
+
+def _summary(method, nf, info, values, instability, runs):
+    finite = values[np.isfinite(values)]
+    if len(finite):
+        spread = (f"min {finite.min():.6g}  median {np.median(finite):.6g}  "
+                  f"max {finite.max():.6g}")
+    else:
+        spread = "no finite value"
+    parts = [f"{method}: {nf} facets"]
+    if method == "t":
+        parts.append(f"n={info['n']} k={info['k']}")
+    parts.append(f"{info['rays']} rays  {info['seconds']:.2f} s")
+    if runs > 1:
+        parts.append(f"{runs} runs, global instability {100 * instability:.3f}%")
+    parts.append(spread)
+    missing = nf - len(finite)
+    if missing:
+        parts.append(f"{missing} facets without a value (NaN)")
+    return "  ".join(parts)
+
+
+def _write_values(path, results):
+    with atomic_output(path) as temporary:
+        if path.suffix.lower() == ".npy":
+            values = list(results.values())
+            np.save(temporary, values[0] if len(values) == 1 else np.column_stack(values))
+        else:
+            columns = list(results)
+            table = np.column_stack([results[c] for c in columns])
+            np.savetxt(temporary, table, delimiter=",", header=",".join(columns), comments="",
+                       fmt="%.17g")
+
+
+if __name__ == "__main__":
+    sys.exit(main())

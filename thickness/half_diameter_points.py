@@ -1,0 +1,67 @@
+"""Adaptive cone casting and the cloud of half-diameter points (Algorithm 2)."""
+
+import numpy as np
+
+from .cone_directions import cone_directions
+from .facet_frames import tangent_frames
+
+
+def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, iterations, rng):
+    """Project every sample inwards by half its adaptive-cone diameter.
+
+    A first round of ``rays`` random rays plus the normal ray in a cone of half-opening
+    ``cone_angle`` gives ``l_B``, its minimum hit length. Then up to ``iterations`` times the
+    cone closes by ``step`` degrees and a new round gives ``l``; the sample stops when
+    ``|l_B - l| / l_B > tau``, else ``l_B <- l``. Only samples still active are cast. The
+    comparison follows IEEE arithmetic literally, so a sample whose every ray missed keeps
+    ``l_B = inf`` until a round hits (``inf / inf`` is NaN, which never exceeds ``tau``).
+
+    Parameters
+    ----------
+    caster : RayCaster
+    P : (s, 3) float
+        Sample points on the surface.
+    N : (s, 3) float
+        Their unit inward normals.
+    facets : (s,) int
+        The facet each sample lies on (skipped by its rays).
+    rays, cone_angle, step, tau, iterations
+        As in :func:`thickness.robust`.
+    rng : numpy.random.Generator
+
+    Returns
+    -------
+    points : (s, 3) float64
+        ``p + (l_B / 2) n``; rows of samples that never hit anything are NaN.
+    diameter : (s,) float64
+        ``l_B`` per sample, ``inf`` where nothing was hit.
+    """
+
+    x, y = tangent_frames(N)
+
+    def minimum_length(active, angle):
+        directions = cone_directions(N[active], rays, angle, rng, (x[active], y[active]))
+        per_sample = directions.shape[1]
+        length, _ = caster.first_hit(
+            np.repeat(P[active], per_sample, axis=0),
+            directions.reshape(-1, 3),
+            np.repeat(facets[active], per_sample),
+        )
+        return length.reshape(-1, per_sample).min(axis=1)
+
+    active = np.arange(len(P))
+    diameter = minimum_length(active, cone_angle)
+    angle = cone_angle
+    for _ in range(iterations):
+        if len(active) == 0:
+            break
+        angle -= step
+        length = minimum_length(active, angle)
+        with np.errstate(invalid="ignore"):
+            variation = np.abs(diameter[active] - length) / diameter[active]
+        going_on = ~(variation > tau)
+        diameter[active[going_on]] = length[going_on]
+        active = active[going_on]
+    points = P + 0.5 * diameter[:, None] * N
+    points[~np.isfinite(diameter)] = np.nan
+    return points, diameter

@@ -1,0 +1,228 @@
+"""Batched first-hit and occlusion ray casting with Embree, shared by both estimators."""
+
+import os
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+from embreex import rtcore_scene
+from embreex.mesh_construction import TriangleMesh
+
+from .tolerances import MAX_RECASTS, RAY_EPSILON
+
+#: Below this many rays a batch is not worth splitting between threads.
+_MIN_RAYS_PER_THREAD = 8192
+#: Embree's "no limit" ray length, in the caster's unit-diagonal coordinates.
+_UNLIMITED = 1e30
+
+
+def thread_count():
+    """Worker threads: the ``THICKNESS_THREADS`` environment variable, else every core."""
+    return max(1, int(os.environ.get("THICKNESS_THREADS", os.cpu_count() or 1)))
+
+
+class RayCaster:
+    """First hits and occlusion of rays against one triangle mesh, in batches over threads.
+
+    Embree works in float32, so rays are cast in *local* coordinates: centred on the
+    bounding box and divided by its diagonal ``b``. The relative precision is then the same
+    at every scale and position, which keeps the estimators scale- and
+    translation-equivariant. Methods named ``*_local`` take and return local coordinates
+    and lengths (in units of ``b``).
+
+    Parameters
+    ----------
+    V : (nv, 3) float
+    F : (nf, 3) int
+    threads : int, optional
+        Worker threads (embreex releases the GIL while Embree runs). Default:
+        :func:`thread_count`.
+
+    Attributes
+    ----------
+    diagonal : float
+        ``b``, the bounding-box diagonal.
+    rays_cast : int
+        Rays sent to Embree so far, re-casts included.
+    seconds_casting : float
+        Thread-seconds spent inside Embree calls so far.
+    """
+
+    def __init__(self, V, F, threads=None):
+        V = np.asarray(V, dtype=np.float64)
+        lower, upper = V.min(axis=0), V.max(axis=0)
+        self.centre = 0.5 * (lower + upper)
+        self.diagonal = float(np.linalg.norm(upper - lower))
+        if not self.diagonal > 0:
+            raise ValueError("the mesh has a zero bounding box: all vertices coincide")
+        self._scene = rtcore_scene.EmbreeScene()
+        TriangleMesh(self._scene, np.ascontiguousarray(self.local(V)[F], dtype=np.float32))
+        self.threads = threads or thread_count()
+        self._pool = ThreadPoolExecutor(self.threads) if self.threads > 1 else None
+        self.rays_cast = 0
+        self.seconds_casting = 0.0
+        self._lock = threading.Lock()
+
+    def close(self):
+        """Release the worker threads."""
+        if self._pool is not None:
+            self._pool.shutdown()
+            self._pool = None
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc_info):
+        self.close()
+
+    def local(self, points):
+        """Points in local coordinates, ``(P - centre) / b``."""
+        return (np.asarray(points, dtype=np.float64) - self.centre) / self.diagonal
+
+    def map(self, function, items):
+        """``[function(item) for item in items]``, over the worker threads."""
+        if self._pool is None or len(items) < 2:
+            return [function(item) for item in items]
+        return list(self._pool.map(function, items))
+
+    def first_hit(self, origins, directions, ignore=None, max_length=None):
+        """Length and facet of the first hit of every ray, in the mesh's own units.
+
+        Hits closer than ``RAY_EPSILON * b`` to the origin, and hits of the facet
+        ``ignore[i]`` (the facet the origin lies on), are skipped.
+
+        Parameters
+        ----------
+        origins : (n, 3) float
+        directions : (n, 3) float
+            Unit directions.
+        ignore : (n,) int, optional
+            Facet to skip for each ray (-1 for none).
+        max_length : (n,) float, optional
+            Hits beyond this length do not count.
+
+        Returns
+        -------
+        length : (n,) float64
+            Distance to the first hit, ``inf`` where the ray hits nothing.
+        facet : (n,) int64
+            Index of the facet hit, -1 where nothing is hit.
+        """
+        limit = None if max_length is None else np.asarray(max_length) / self.diagonal
+        length, facet = self.first_hit_local(self.local(origins), directions, ignore, limit)
+        return length * self.diagonal, facet
+
+    def first_hit_local(self, origins, directions, ignore=None, limit=None, split=True):
+        """:meth:`first_hit` in local coordinates; ``split=False`` keeps to this thread."""
+        count = len(origins)
+        origins = np.asarray(origins, dtype=np.float64)
+        directions = np.asarray(directions, dtype=np.float64)
+        ignore = np.full(count, -1) if ignore is None else np.asarray(ignore)
+        limit = np.full(count, _UNLIMITED) if limit is None else np.asarray(limit, np.float64)
+        if split:
+            parts = self.map(
+                lambda piece: self.first_hit_local(
+                    origins[piece], directions[piece], ignore[piece], limit[piece], False
+                ),
+                self._pieces(count),
+            )
+            return tuple(np.concatenate(arrays) for arrays in zip(*parts))
+        length = np.full(count, np.inf)
+        facet = np.full(count, -1, dtype=np.int64)
+        start = np.full(count, RAY_EPSILON)
+        pending = np.flatnonzero(start < limit)
+        # a hit of the ray's own facet is a float32 rounding artefact: cast again past it
+        for _ in range(MAX_RECASTS + 1):
+            if len(pending) == 0:
+                break
+            along = start[pending]
+            hit_at, hit_facet = self._intersect(
+                origins[pending] + along[:, None] * directions[pending],
+                directions[pending],
+                limit[pending] - along,
+            )
+            hit = hit_facet >= 0
+            own = hit & (hit_facet == ignore[pending])
+            accept = hit & ~own
+            length[pending[accept]] = along[accept] + hit_at[accept]
+            facet[pending[accept]] = hit_facet[accept]
+            start[pending[own]] = along[own] + hit_at[own] + RAY_EPSILON
+            pending = pending[own]
+            pending = pending[start[pending] < limit[pending]]
+        return length, facet
+
+    def segments_clear_local(self, origins, offsets, ignore=None, split=True):
+        """Whether each open segment ``(o, o + offset)`` meets the surface nowhere.
+
+        Hits of the facet ``ignore[i]`` and hits within ``RAY_EPSILON * b`` of either end
+        do not count. A cheap occlusion query settles most segments; only the occluded ones
+        are cast again as first-hit rays, to skip the origin's own facet.
+
+        Parameters
+        ----------
+        origins, offsets : (n, 3) float
+            In local coordinates.
+        ignore : (n,) int, optional
+        split : bool
+            Share the batch between the worker threads (False inside a worker).
+
+        Returns
+        -------
+        (n,) bool
+        """
+        count = len(origins)
+        ignore = np.full(count, -1) if ignore is None else np.asarray(ignore)
+        if split:
+            parts = self.map(
+                lambda piece: self.segments_clear_local(
+                    origins[piece], offsets[piece], ignore[piece], False
+                ),
+                self._pieces(count),
+            )
+            return np.concatenate(parts)
+        length = np.sqrt(np.einsum("ij,ij->i", offsets, offsets))
+        clear = np.ones(len(origins), dtype=bool)
+        rows = np.flatnonzero(length > 2.0 * RAY_EPSILON)
+        if len(rows) == 0:
+            return clear
+        directions = offsets[rows] / length[rows, None]
+        start = origins[rows] + RAY_EPSILON * directions
+        occluded = self._occluded(start, directions, length[rows] - 2.0 * RAY_EPSILON)
+        suspects = rows[occluded]
+        if len(suspects):
+            _, facet = self.first_hit_local(
+                origins[suspects],
+                directions[occluded],
+                ignore[suspects],
+                length[suspects] - RAY_EPSILON,
+                False,
+            )
+            clear[suspects] = facet < 0
+        return clear
+
+    def _pieces(self, count):
+        """Contiguous slices that share ``count`` rays between the worker threads."""
+        pieces = min(self.threads, max(1, count // _MIN_RAYS_PER_THREAD))
+        bounds = np.linspace(0, count, pieces + 1).astype(int)
+        return [slice(bounds[i], bounds[i + 1]) for i in range(pieces)]
+
+    def _intersect(self, origins, directions, limit):
+        result = self._run(origins, directions, limit, {"output": 1})
+        return result["tfar"].astype(np.float64), result["primID"].astype(np.int64)
+
+    def _occluded(self, origins, directions, limit):
+        return self._run(origins, directions, limit, {"query": "OCCLUDED"}) >= 0
+
+    def _run(self, origins, directions, limit, options):
+        began = time.perf_counter()
+        result = self._scene.run(
+            np.ascontiguousarray(origins, dtype=np.float32),
+            np.ascontiguousarray(directions, dtype=np.float32),
+            dists=np.ascontiguousarray(np.minimum(limit, _UNLIMITED), dtype=np.float32),
+            **options,
+        )
+        with self._lock:
+            self.rays_cast += len(origins)
+            self.seconds_casting += time.perf_counter() - began
+        return result

@@ -1,0 +1,182 @@
+"""t: the robust, scale-dependent thickness of the paper (SPEC section 5)."""
+
+import time
+
+import numpy as np
+from tqdm import tqdm
+
+from .check_input import check_count, check_input, check_range
+from .facet_frames import facet_frames
+from .half_diameter_points import half_diameter_points
+from .ray_caster import RayCaster
+from .robust_distance import robust_distance
+
+
+def robust(
+    V,
+    F,
+    *,
+    queries=None,
+    n_tilde=1e5,
+    m=72,
+    k=None,
+    k_over_n=None,
+    rays=5,
+    cone_angle=25.0,
+    step=2.0,
+    tau=0.8,
+    iterations=10,
+    d_max=0.2,
+    seed=0,
+    return_info=False,
+    progress=False,
+):
+    """Robust thickness ``t`` at every query point, as a radius.
+
+    ``n = round(n_tilde A / b^2)`` points are sampled uniformly on the surface and the query
+    points are added to them; each is cast an adaptive cone (Algorithm 2) and projected
+    inwards by half its diameter into the cloud ``D``; ``t(q)`` is the root mean square
+    distance from ``q`` to its ``k`` nearest visible points of ``D`` (Algorithm 3).
+
+    Parameters
+    ----------
+    V : (nv, 3) float
+    F : (nf, 3) int
+    queries : tuple of ((nq, 3) float, (nq,) int), optional
+        Query points and the facet each lies on. Default: every facet centroid.
+    n_tilde : float
+        Normalised sampling size (Eq. 10).
+    m : float
+        Patch size in facets that sets ``k = round(n m / nf)`` (Eq. 12).
+    k : int, optional
+        Neighbours to average; overrides Eq. 12.
+    k_over_n : float, optional
+        Hold ``k / n`` at this ratio instead (the distortion benchmarks).
+    rays : int
+        Random rays per round, besides the normal ray.
+    cone_angle, step : float
+        First half-opening and its decrease per round, in degrees.
+    tau : float
+        Relative variation of the minimum length that stops the cone from closing.
+    iterations : int
+        Rounds after the first, at most.
+    d_max : float
+        Search bound as a fraction of the bounding-box diagonal.
+    seed : int or numpy.random.Generator
+    return_info : bool
+        Also return a dict of counts and timings.
+    progress : bool
+        Show a progress bar over the queries.
+
+    Returns
+    -------
+    t : (nq,) float64
+        NaN on degenerate facets (default queries) and where no point is visible.
+    info : dict, only if ``return_info``
+        ``n``, ``k``, ``points`` (``|D|``), ``queries``, ``rays`` (total cast, visibility
+        included), ``seconds``, ``seconds_casting``, ``degenerate``, ``no_hit_samples``,
+        ``no_visible_queries``.
+    """
+    began = time.perf_counter()
+    V, F = check_input(V, F)
+    check_count("rays", rays, 1)
+    check_count("iterations", iterations, 0)
+    check_range("n_tilde", n_tilde, 0.0, np.inf, low_open=True)
+    check_range("m", m, 0.0, np.inf, low_open=True)
+    check_range("cone_angle", cone_angle, 0.0, 90.0, low_open=True, high_open=True)
+    check_range("step", step, 0.0, cone_angle / max(iterations, 1))
+    check_range("tau", tau, 0.0, np.inf)
+    check_range("d_max", d_max, 0.0, np.inf, low_open=True)
+    if k is not None and k_over_n is not None:
+        raise ValueError("give k or k_over_n, not both")
+    if k is not None:
+        check_count("k", k, 1)
+    if k_over_n is not None:
+        check_range("k_over_n", k_over_n, 0.0, np.inf, low_open=True)
+    rng = np.random.default_rng(seed)
+
+    with RayCaster(V, F) as caster:
+        b = caster.diagonal
+        centroids, inward, areas, degenerate = facet_frames(V, F, b)
+        query_points, query_facets, default_queries = _queries(queries, centroids, degenerate, len(F))
+
+        n = int(round(n_tilde * areas[~degenerate].sum() / b**2))
+        sample_facets = rng.choice(len(F), size=n, p=areas / areas.sum())
+        u, v = rng.random((2, n))
+        outside = u + v > 1.0
+        u[outside], v[outside] = 1.0 - u[outside], 1.0 - v[outside]
+        corners = V[F[sample_facets]]
+        samples = corners[:, 0] + u[:, None] * (corners[:, 1] - corners[:, 0]) + v[
+            :, None
+        ] * (corners[:, 2] - corners[:, 0])
+
+        all_points = np.vstack([samples, query_points])
+        all_facets = np.concatenate([sample_facets, query_facets])
+        D, _ = half_diameter_points(
+            caster,
+            all_points,
+            inward[all_facets],
+            all_facets,
+            rays=rays,
+            cone_angle=cone_angle,
+            step=step,
+            tau=tau,
+            iterations=iterations,
+            rng=rng,
+        )
+        has_point = ~np.isnan(D[:, 0])
+        D = D[has_point]
+
+        if k is None:
+            k = round(k_over_n * n) if k_over_n is not None else round(n * m / len(F))
+        k = int(min(max(k, 1), max(len(D), 1)))
+
+        bar = tqdm(total=len(query_points), desc="t: queries", unit="q", disable=not progress)
+        values, visible = robust_distance(
+            caster, D, query_points, inward[query_facets], query_facets, k, d_max * b,
+            progress=bar.update,
+        )
+        bar.close()
+        rays_cast, seconds_casting = caster.rays_cast, caster.seconds_casting
+
+    if default_queries:
+        t = np.full(len(F), np.nan)
+        t[~degenerate] = values
+    else:
+        t = values
+    if not return_info:
+        return t
+    return t, {
+        "n": n,
+        "k": k,
+        "points": int(len(D)),
+        "queries": int(len(query_points)),
+        "rays": int(rays_cast),
+        "seconds": time.perf_counter() - began,
+        "seconds_casting": seconds_casting,
+        "degenerate": int(np.count_nonzero(degenerate)),
+        "no_hit_samples": int(np.count_nonzero(~has_point)),
+        "no_visible_queries": int(np.count_nonzero(visible == 0)),
+    }
+
+
+def _queries(queries, centroids, degenerate, nf):
+    """Query points and their facets: the given ones, or the non-degenerate centroids."""
+    if queries is None:
+        facets = np.flatnonzero(~degenerate)
+        return centroids[facets], facets, True
+    try:
+        points, facets = queries
+    except (TypeError, ValueError):
+        raise ValueError("queries must be a pair (points (nq, 3), facets (nq,))") from None
+    points = np.asarray(points, dtype=np.float64)
+    facets = np.asarray(facets)
+    if points.ndim != 2 or points.shape[1] != 3 or not np.all(np.isfinite(points)):
+        raise ValueError(f"query points must be a finite (nq, 3) array, got shape {points.shape}")
+    if facets.shape != (len(points),) or not np.issubdtype(facets.dtype, np.integer):
+        raise ValueError("query facets must be an integer array with one facet per point")
+    if len(facets) and (facets.min() < 0 or facets.max() >= nf):
+        raise ValueError(f"query facets must lie in [0, {nf - 1}]")
+    if np.any(degenerate[facets]):
+        raise ValueError("some query points lie on degenerate (zero-area) facets")
+    return points, facets.astype(np.int64), False

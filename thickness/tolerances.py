@@ -1,0 +1,11 @@
+"""Every tolerance of the estimators, in one place, relative to the bounding-box diagonal b."""
+
+#: Hits closer than ``RAY_EPSILON * b`` to a ray's origin (or to a segment's ends) are ignored.
+RAY_EPSILON = 1e-6
+
+#: A facet whose area is below ``DEGENERATE_AREA * b**2`` is degenerate: never sampled, NaN.
+DEGENERATE_AREA = 1e-14
+
+#: How many times a ray that hit its own facet (a float32 rounding artefact) is cast again
+#: from just past that hit before the hit is accepted as a miss of the rest of the surface.
+MAX_RECASTS = 4
