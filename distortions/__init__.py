@@ -1,1 +1,105 @@
-"""Placeholder package; filled by its own issue."""
+"""Distortions of a triangle mesh, for the robustness benchmarks of Section 5.3.
+
+Second stage of the data flow (analytic -> distortions -> thickness -> metrics -> reports);
+it imports from no other package of the project but :mod:`analytic`.
+
+Every distortion is a module of this package with one function
+``apply(V, F, level, rng) -> (V2, F2)`` that validates ``level``, plus ``ONE_TO_ONE``
+(whether facet ``i`` of the output is facet ``i`` of the input) and ``LEVEL_LABEL`` (what the
+level means, for axis labels). Registering one is adding its module name to ``_NAMES``.
+"""
+
+import importlib
+
+import numpy as np
+
+from analytic import check_mesh
+
+_NAMES = (
+    "noise",
+    "smoothing",
+    "soup",
+    "simplification",
+    "remeshing",
+    "quad_remeshing",
+    "scaling",
+    "rigid",
+    "pose",
+)
+
+
+def names():
+    """Names of the registered distortions, in registry order.
+
+    Returns
+    -------
+    tuple of str
+    """
+    return _NAMES
+
+
+def one_to_one(name):
+    """Whether distortion ``name`` keeps the facets one-to-one (same count, same order).
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    bool
+        False when the facets must be matched by proximity (simplification, remeshing).
+    """
+    return bool(_module(name).ONE_TO_ONE)
+
+
+def level_label(name):
+    """One line saying what the level of distortion ``name`` means (an axis label).
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    str
+    """
+    return _module(name).LEVEL_LABEL
+
+
+def apply(name, V, F, level, seed=0):
+    """Distort the mesh ``(V, F)`` with distortion ``name`` at ``level``.
+
+    Parameters
+    ----------
+    name : str
+        One of :func:`names`.
+    V : (n, 3) array_like of float
+    F : (m, 3) array_like of int
+        Checked (and reoriented if closed and inside-out) by :func:`analytic.check_mesh`.
+    level : float
+        Meaning and valid range per distortion: :func:`level_label`.
+    seed : int
+        Seed of the ``numpy.random.default_rng`` handed to the distortion.
+
+    Returns
+    -------
+    V2 : (n2, 3) float64
+    F2 : (m2, 3) int64
+        ``m2 == m``, in the same facet order, when :func:`one_to_one` is true.
+
+    Raises
+    ------
+    ValueError
+        Unknown name (the message lists the valid ones), a level out of its range, or a
+        mesh that :func:`analytic.check_mesh` refuses (:class:`analytic.MeshError`).
+    """
+    module = _module(name)
+    V, F = check_mesh(V, F)
+    return module.apply(V, F, level, np.random.default_rng(seed))
+
+
+def _module(name):
+    if name not in _NAMES:
+        raise ValueError(f"unknown distortion {name!r}: choose one of {', '.join(_NAMES)}")
+    return importlib.import_module(f"{__name__}.{name}")

@@ -1,0 +1,30 @@
+"""pymeshlab's isotropic remeshing at a relative target edge length, shared by the remeshers."""
+
+import igl
+import numpy as np
+import pymeshlab
+
+from ._level import finite, out_of_range
+
+RANGE = "remeshing target edge length (relative to the mean edge length) must be > 0"
+
+
+def isotropic(V, F, level):
+    """The isotropically remeshed mesh as the current mesh of a new ``pymeshlab.MeshSet``."""
+    relative = finite(level, RANGE)
+    if relative <= 0:
+        raise out_of_range(level, RANGE)
+    V = np.asarray(V, dtype=np.float64)
+    F = np.asarray(F, dtype=np.int64)
+    meshes = pymeshlab.MeshSet()
+    meshes.add_mesh(pymeshlab.Mesh(vertex_matrix=V, face_matrix=F))
+    meshes.meshing_isotropic_explicit_remeshing(
+        targetlen=pymeshlab.PureValue(relative * mean_edge_length(V, F))
+    )
+    return meshes
+
+
+def mean_edge_length(V, F):
+    """Mean length of the undirected edges of ``(V, F)``, each counted once."""
+    E = igl.edges(np.asarray(F, dtype=np.int64))
+    return float(np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1).mean())

@@ -1,0 +1,37 @@
+"""Isotropic remeshing to a target edge length (Section 5.3.6), through pymeshlab."""
+
+import numpy as np
+
+from ._remesh import isotropic
+
+ONE_TO_ONE = False
+LEVEL_LABEL = "target edge length / mean edge length of the input"
+
+
+def apply(V, F, level, rng):
+    """Re-tessellate with pymeshlab's ``meshing_isotropic_explicit_remeshing``.
+
+    ``targetlen`` is the absolute length ``level`` times the mean length of the input's
+    edges (``pymeshlab.PureValue``; the filter's default would read a percentage of the
+    bounding-box diagonal). The other parameters keep pymeshlab's defaults: 10 iterations
+    of split, collapse, flip, tangential smoothing and reprojection, feature angle 30
+    degrees, surface-distance check at 1% of the bounding-box diagonal.
+
+    Parameters
+    ----------
+    V : (n, 3) float
+    F : (m, 3) int
+    level : float
+        Target edge length relative to the mean edge length of the input, ``> 0``.
+    rng : numpy.random.Generator
+        Unused: the remeshing is deterministic.
+
+    Returns
+    -------
+    V2 : (n2, 3) float
+    F2 : (m2, 3) int
+        A new tessellation: facets do not correspond to those of ``F``.
+    """
+    meshes = isotropic(V, F, level)
+    mesh = meshes.current_mesh()
+    return mesh.vertex_matrix().astype(np.float64), mesh.face_matrix().astype(np.int64)
