@@ -57,7 +57,8 @@ def ellipsoid_closest_point(P, a, b, c):
             ratio = np.where(y > 0, e * y / (t[:, None] + e**2), 0.0)
         return np.sum(ratio**2, axis=1) - 1.0
 
-    degenerate = excess(low) <= 0.0  # only when y_min == 0: the root is not in the bracket
+    # on the plane of the two largest axes the root may lie below the bracket: closed form
+    degenerate = (y_min == 0.0) & (excess(low) <= 0.0)
     for _ in range(_BISECTION_STEPS):
         middle = 0.5 * (low + high)
         above = excess(middle) > 0.0

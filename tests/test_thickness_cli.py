@@ -1,0 +1,92 @@
+"""The ``thickness`` command line: outputs, summary, and one-line errors."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+import trimesh
+
+import analytic
+
+FAST = ["--n-tilde", "3000"]
+
+
+def _thickness(*args):
+    return subprocess.run(
+        [sys.executable, "-m", "thickness.cli", *map(str, args)],
+        capture_output=True, text=True, timeout=300,
+    )
+
+
+@pytest.fixture(scope="module")
+def torus_file(tmp_path_factory):
+    path = tmp_path_factory.mktemp("mesh") / "torus.off"
+    V, F = analytic.torus(2.0, 0.5, 20, 12)
+    trimesh.Trimesh(V, F, process=False).export(path)
+    return path
+
+
+def test_both_methods_write_values_and_colored_meshes(torus_file, tmp_path):
+    out, colored = tmp_path / "values.csv", tmp_path / "colored.ply"
+    result = _thickness(torus_file, "--out", out, "--colored", colored, *FAST)
+    assert result.returncode == 0, result.stderr
+    lines = result.stdout.splitlines()
+    assert lines[0].startswith("t: 480 facets  n=") and "median" in lines[0]
+    assert lines[1].startswith("sdf: 480 facets")
+    table = np.loadtxt(out, delimiter=",", skiprows=1)
+    assert table.shape == (480, 2)
+    assert open(out).readline().strip() == "t,sdf"
+    for method in ("t", "sdf"):
+        mesh = trimesh.load(tmp_path / f"colored_{method}.ply", process=False)
+        assert len(mesh.faces) == 480
+        assert len(np.unique(mesh.visual.face_colors, axis=0)) > 5
+    assert "from" in lines[-1]  # the value range of the colour scale is printed
+
+
+def test_runs_average_seeds_and_print_the_instability(torus_file, tmp_path):
+    out = tmp_path / "t.npy"
+    result = _thickness(torus_file, "--method", "t", "--runs", "2", "--seed", "5", "--out", out,
+                        *FAST)
+    assert result.returncode == 0, result.stderr
+    assert "2 runs, global instability" in result.stdout
+    V, F = analytic.load_mesh(torus_file)
+    import thickness
+
+    expected = (thickness.robust(V, F, seed=5, n_tilde=3000)
+                + thickness.robust(V, F, seed=6, n_tilde=3000)) / 2
+    np.testing.assert_allclose(np.load(out), expected, rtol=1e-12)
+
+
+def test_a_shared_mesh(shared_meshes, tmp_path):
+    result = _thickness(shared_meshes / "angle_block.stl", "--method", "sdf", "--out",
+                        tmp_path / "v.npy")
+    assert result.returncode == 0, result.stderr
+    assert np.load(tmp_path / "v.npy").shape == (704,)
+
+
+@pytest.mark.parametrize(
+    "content, args, message",
+    [
+        (None, [], "no such file"),
+        ("", [], "the file is empty"),
+        ("this is not a mesh", [], "cannot read it as a mesh"),
+        ("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", [], "face index outside"),
+        ("mesh", ["--out", "x.txt"], "--out must end in .npy or .csv"),
+        ("mesh", ["--colored", "x.obj"], "--colored must end in .ply"),
+        ("mesh", ["--runs", "0"], "--runs must be at least 1"),
+        ("mesh", ["--k", "0", "--method", "t"], "k must be"),
+    ],
+)
+def test_bad_input_exits_2_with_one_line(torus_file, tmp_path, content, args, message):
+    path = tmp_path / "input.off"
+    if content == "mesh":
+        path = torus_file
+    elif content is not None:
+        path.write_text(content)
+    result = _thickness(path, *args, *FAST)
+    assert result.returncode == 2
+    assert len(result.stderr.strip().splitlines()) == 1, result.stderr
+    assert result.stderr.startswith("thickness: error:") and message in result.stderr
+    assert "Traceback" not in result.stderr
+    assert not (tmp_path / "x.txt").exists()
