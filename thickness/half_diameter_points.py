@@ -38,16 +38,18 @@ def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, i
     """
 
     x, y = tangent_frames(N)
+    # the normal ray is the same in every round: cast it once, compare it every round
+    normal_length, _ = caster.first_hit_local(caster.local(P), N, facets)
+    normal_length *= caster.diagonal
 
     def minimum_length(active, angle):
-        directions = cone_directions(N[active], rays, angle, rng, (x[active], y[active]))
-        per_sample = directions.shape[1]
+        directions = cone_directions(N[active], rays, angle, rng, (x[active], y[active]))[:, 1:]
         length, _ = caster.first_hit(
-            np.repeat(P[active], per_sample, axis=0),
+            np.repeat(P[active], rays, axis=0),
             directions.reshape(-1, 3),
-            np.repeat(facets[active], per_sample),
+            np.repeat(facets[active], rays),
         )
-        return length.reshape(-1, per_sample).min(axis=1)
+        return np.minimum(length.reshape(-1, rays).min(axis=1), normal_length[active])
 
     active = np.arange(len(P))
     diameter = minimum_length(active, cone_angle)

@@ -45,6 +45,8 @@ class RayCaster:
         ``b``, the bounding-box diagonal.
     rays_cast : int
         Rays sent to Embree so far, re-casts included.
+    rays_occluded : int
+        How many of them were occlusion (any-hit) queries.
     seconds_casting : float
         Thread-seconds spent inside Embree calls so far.
     """
@@ -61,6 +63,7 @@ class RayCaster:
         self.threads = threads or thread_count()
         self._pool = ThreadPoolExecutor(self.threads) if self.threads > 1 else None
         self.rays_cast = 0
+        self.rays_occluded = 0
         self.seconds_casting = 0.0
         self._lock = threading.Lock()
 
@@ -181,19 +184,21 @@ class RayCaster:
                 self._pieces(count),
             )
             return np.concatenate(parts)
-        length = np.sqrt(np.einsum("ij,ij->i", offsets, offsets))
-        clear = np.ones(len(origins), dtype=bool)
+        # float32 is what Embree computes in: build the occlusion rays in it directly
+        offsets32 = np.asarray(offsets, dtype=np.float32)
+        length = np.sqrt(np.einsum("ij,ij->i", offsets32, offsets32))
+        clear = np.ones(count, dtype=bool)
         rows = np.flatnonzero(length > 2.0 * RAY_EPSILON)
         if len(rows) == 0:
             return clear
-        directions = offsets[rows] / length[rows, None]
-        start = origins[rows] + RAY_EPSILON * directions
-        occluded = self._occluded(start, directions, length[rows] - 2.0 * RAY_EPSILON)
+        directions = offsets32[rows] / length[rows, None]
+        start = np.asarray(origins, dtype=np.float32)[rows] + np.float32(RAY_EPSILON) * directions
+        occluded = self._occluded(start, directions, length[rows] - np.float32(2.0 * RAY_EPSILON))
         suspects = rows[occluded]
         if len(suspects):
             _, facet = self.first_hit_local(
-                origins[suspects],
-                directions[occluded],
+                np.asarray(origins, dtype=np.float64)[suspects],
+                directions[occluded].astype(np.float64),
                 ignore[suspects],
                 length[suspects] - RAY_EPSILON,
                 False,
@@ -224,5 +229,6 @@ class RayCaster:
         )
         with self._lock:
             self.rays_cast += len(origins)
+            self.rays_occluded += len(origins) if "query" in options else 0
             self.seconds_casting += time.perf_counter() - began
         return result

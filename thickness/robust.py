@@ -74,7 +74,7 @@ def robust(
         NaN on degenerate facets (default queries) and where no point is visible.
     info : dict, only if ``return_info``
         ``n``, ``k``, ``points`` (``|D|``), ``queries``, ``rays`` (total cast, visibility
-        included), ``seconds``, ``seconds_casting``, ``degenerate``, ``no_hit_samples``,
+        included), ``occlusion_rays`` (the visibility queries among them), ``seconds``, ``seconds_casting``, ``degenerate``, ``no_hit_samples``,
         ``no_visible_queries``.
     """
     began = time.perf_counter()
@@ -138,6 +138,7 @@ def robust(
         )
         bar.close()
         rays_cast, seconds_casting = caster.rays_cast, caster.seconds_casting
+        rays_occluded = caster.rays_occluded
 
     if default_queries:
         t = np.full(len(F), np.nan)
@@ -152,6 +153,7 @@ def robust(
         "points": int(len(D)),
         "queries": int(len(query_points)),
         "rays": int(rays_cast),
+        "occlusion_rays": int(rays_occluded),
         "seconds": time.perf_counter() - began,
         "seconds_casting": seconds_casting,
         "degenerate": int(np.count_nonzero(degenerate)),

@@ -87,12 +87,11 @@ def _scan(caster, tree, D, Q, N, facets, k, d_max):
         offset = D[index] - Q[active, None]
         squared = np.einsum("ijk,ijk->ij", offset, offset)
         front = np.einsum("ijk,ik->ij", offset, N[active]) >= 0.0
-        pair_query, pair_candidate = np.nonzero(front)
         seen = np.zeros(front.shape, dtype=bool)
-        seen[pair_query, pair_candidate] = caster.segments_clear_local(
-            Q[active][pair_query],
-            offset[pair_query, pair_candidate],
-            facets[active][pair_query],
+        seen[front] = caster.segments_clear_local(
+            np.repeat(Q[active], front.sum(axis=1), axis=0),
+            offset[front],
+            np.repeat(facets[active], front.sum(axis=1)),
             split=False,
         )
         blocking = front & ~seen & (squared >= d_max**2)
