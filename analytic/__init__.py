@@ -10,13 +10,13 @@ from .check_mesh import MeshError, check_mesh, is_closed, signed_volume
 from .ellipsoid import ellipsoid, ellipsoid_closest_point, ellipsoid_thickness
 from .facet_truth import facet_truth
 from .load_mesh import load_mesh
+from .shape import SHAPES, make_shape
 from .sphere import sphere, sphere_thickness
 from .torus import torus, torus_thickness
-from .shape import SHAPES, make_shape
 
 __all__ = [
-    "MeshError",
     "SHAPES",
+    "MeshError",
     "atomic_output",
     "bounding_box_diagonal",
     "check_mesh",

@@ -44,9 +44,8 @@ def check_mesh(V, F, *, reorient=True):
             f"faces must be triangles, an (m, 3) array, got shape {F.shape}: "
             "triangulate the mesh first"
         )
-    if not np.issubdtype(F.dtype, np.integer):
-        if not np.all(np.equal(np.mod(F, 1), 0)):
-            raise MeshError("face indices must be integers")
+    if not np.issubdtype(F.dtype, np.integer) and not np.all(np.equal(np.mod(F, 1), 0)):
+        raise MeshError("face indices must be integers")
     F = F.astype(np.int64)
     if F.min() < 0 or F.max() >= len(V):
         raise MeshError(

@@ -34,7 +34,7 @@ def load_mesh(path):
         raise MeshError(f"{path}: the file is empty")
     try:
         loaded = trimesh.load(path, process=False, force="mesh")
-    except Exception as error:  # trimesh raises many kinds for a malformed file
+    except Exception as error:  # noqa: BLE001 -- trimesh raises many kinds for a bad file
         raise MeshError(f"{path}: cannot read it as a mesh ({type(error).__name__}: {error})")
     V = np.asarray(getattr(loaded, "vertices", np.empty((0, 3))))
     F = np.asarray(getattr(loaded, "faces", np.empty((0, 3))))

@@ -15,7 +15,7 @@ FAST = ["--n-tilde", "3000"]
 def _thickness(*args):
     return subprocess.run(
         [sys.executable, "-m", "thickness.cli", *map(str, args)],
-        capture_output=True, text=True, timeout=300,
+        capture_output=True, text=True, timeout=300, check=False,
     )
 
 
@@ -36,7 +36,7 @@ def test_both_methods_write_values_and_colored_meshes(torus_file, tmp_path):
     assert lines[1].startswith("sdf: 480 facets")
     table = np.loadtxt(out, delimiter=",", skiprows=1)
     assert table.shape == (480, 2)
-    assert open(out).readline().strip() == "t,sdf"
+    assert out.read_text().splitlines()[0] == "t,sdf"
     for method in ("t", "sdf"):
         mesh = trimesh.load(tmp_path / f"colored_{method}.ply", process=False)
         assert len(mesh.faces) == 480

@@ -86,7 +86,7 @@ def main(argv=None):
             occluded = info.get("occlusion_rays", 0)
             bare = bare_embree_seconds(V, F, info["rays"] - occluded, occluded, args.seed)
             print(
-                f"{name:42} {method:6} {info['n']:>7} {str(info['k'] or '-'):>5} "
+                f"{name:42} {method:6} {info['n']:>7} {info['k'] or '-'!s:>5} "
                 f"{info['rays']:>10} {info['seconds_casting']:>9.2f} {info['seconds']:>8.2f} "
                 f"{info['rays'] / info['seconds'] / 1e6:>8.2f} {bare:>7.2f} "
                 f"{info['seconds'] / bare:>6.2f}"

@@ -108,16 +108,16 @@ def _run(args):
 
 def _estimate(method, V, F, args):
     if method == "t":
-        parameters = dict(
-            n_tilde=args.n_tilde, m=args.m, k=args.k, k_over_n=args.k_over_n, rays=args.t_rays,
-            cone_angle=args.t_cone_angle, step=args.step, tau=args.tau,
-            iterations=args.iterations, d_max=args.d_max,
-        )
+        parameters = {
+            "n_tilde": args.n_tilde, "m": args.m, "k": args.k, "k_over_n": args.k_over_n,
+            "rays": args.t_rays, "cone_angle": args.t_cone_angle, "step": args.step,
+            "tau": args.tau, "iterations": args.iterations, "d_max": args.d_max,
+        }
     else:
-        parameters = dict(
-            rays=args.sdf_rays, cone_angle=args.sdf_cone_angle,
-            smoothing_iterations=args.smoothing_iterations,
-        )
+        parameters = {
+            "rays": args.sdf_rays, "cone_angle": args.sdf_cone_angle,
+            "smoothing_iterations": args.smoothing_iterations,
+        }
     runs, infos = [], []
     seeds = range(args.seed, args.seed + args.runs)
     for seed in tqdm(seeds, desc=f"{method}: runs", unit="run", disable=args.runs == 1):

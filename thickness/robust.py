@@ -100,7 +100,7 @@ def robust(
         centroids, inward, areas, degenerate = facet_frames(V, F, b)
         query_points, query_facets, default_queries = _queries(queries, centroids, degenerate, len(F))
 
-        n = int(round(n_tilde * areas[~degenerate].sum() / b**2))
+        n = round(float(n_tilde * areas[~degenerate].sum() / b**2))
         sample_facets = rng.choice(len(F), size=n, p=areas / areas.sum())
         u, v = rng.random((2, n))
         outside = u + v > 1.0
@@ -129,7 +129,7 @@ def robust(
 
         if k is None:
             k = round(k_over_n * n) if k_over_n is not None else round(n * m / len(F))
-        k = int(min(max(k, 1), max(len(D), 1)))
+        k = min(max(int(k), 1), max(len(D), 1))
 
         bar = tqdm(total=len(query_points), desc="t: queries", unit="q", disable=not progress)
         values, visible = robust_distance(
@@ -150,8 +150,8 @@ def robust(
     return t, {
         "n": n,
         "k": k,
-        "points": int(len(D)),
-        "queries": int(len(query_points)),
+        "points": len(D),
+        "queries": len(query_points),
         "rays": int(rays_cast),
         "occlusion_rays": int(rays_occluded),
         "seconds": time.perf_counter() - began,

@@ -80,7 +80,7 @@ def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, seed=0, retur
     if not return_info:
         return values
     return values, {
-        "n": int(len(cast_from)),
+        "n": len(cast_from),
         "k": None,
         "rays": int(rays_cast),
         "seconds": time.perf_counter() - began,
