@@ -28,13 +28,24 @@ def cone_directions(normals, rays, half_angle, rng, frames=None):
     (n, rays + 1, 3) float64
         Unit directions; index 0 of each cone is the normal itself.
     """
-    normals = np.asarray(normals, dtype=np.float64)
-    x, y = tangent_frames(normals) if frames is None else frames
-    lam = np.sqrt(rng.uniform(0.0, np.tan(np.radians(half_angle)) ** 2, size=(len(normals), rays)))
-    theta = rng.uniform(0.0, 2.0 * np.pi, size=(len(normals), rays))
-    offsets = lam[..., None] * (
+    lam, theta = cone_draws(len(normals), rays, half_angle, rng)
+    frames = tangent_frames(normals) if frames is None else frames
+    return np.concatenate([normals[:, None], directions_from_draws(normals, frames, lam, theta)],
+                          axis=1)
+
+
+def cone_draws(count, rays, half_angle, rng):
+    """The random numbers of ``count`` cones: ``lambda`` and ``theta``, each ``(count, rays)``."""
+    lam = np.sqrt(rng.uniform(0.0, np.tan(np.radians(half_angle)) ** 2, size=(count, rays)))
+    theta = rng.uniform(0.0, 2.0 * np.pi, size=(count, rays))
+    return lam, theta
+
+
+def directions_from_draws(normals, frames, lam, theta):
+    """The unit directions ``(count, rays, 3)`` that the draws of :func:`cone_draws` give."""
+    x, y = frames
+    directions = normals[:, None] + lam[..., None] * (
         np.cos(theta)[..., None] * x[:, None] + np.sin(theta)[..., None] * y[:, None]
     )
-    random = normals[:, None] + offsets
-    random /= np.linalg.norm(random, axis=-1, keepdims=True)
-    return np.concatenate([normals[:, None], random], axis=1)
+    directions /= np.linalg.norm(directions, axis=-1, keepdims=True)
+    return directions

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from .cone_directions import cone_directions
+from .cone_directions import cone_draws, directions_from_draws
 from .facet_frames import tangent_frames
 
 
@@ -37,19 +37,31 @@ def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, i
         ``l_B`` per sample, ``inf`` where nothing was hit.
     """
 
-    x, y = tangent_frames(N)
+    frames = tangent_frames(N)
+    P_local = caster.local(P)
     # the normal ray is the same in every round: cast it once, compare it every round
-    normal_length, _ = caster.first_hit_local(caster.local(P), N, facets)
-    normal_length *= caster.diagonal
+    normal_length, _ = caster.first_hit_local(P_local, N, facets)
 
-    def minimum_length(active, angle):
-        directions = cone_directions(N[active], rays, angle, rng, (x[active], y[active]))[:, 1:]
-        length, _ = caster.first_hit(
-            np.repeat(P[active], rays, axis=0),
+    def round_minimum(active, lam, theta):
+        directions = directions_from_draws(
+            N[active], (frames[0][active], frames[1][active]), lam, theta
+        )
+        length, _ = caster.first_hit_local(
+            np.repeat(P_local[active], rays, axis=0),
             directions.reshape(-1, 3),
             np.repeat(facets[active], rays),
+            split=False,
         )
         return np.minimum(length.reshape(-1, rays).min(axis=1), normal_length[active])
+
+    def minimum_length(active, angle):
+        # draws in one stream, work in chunks: the result does not depend on the threads
+        lam, theta = cone_draws(len(active), rays, angle, rng)
+        pieces = caster.split(len(active) * rays, rays)
+        parts = caster.map(
+            lambda piece: round_minimum(active[piece], lam[piece], theta[piece]), pieces
+        )
+        return np.concatenate(parts) * caster.diagonal
 
     active = np.arange(len(P))
     diameter = minimum_length(active, cone_angle)

@@ -128,7 +128,7 @@ class RayCaster:
                 lambda piece: self.first_hit_local(
                     origins[piece], directions[piece], ignore[piece], limit[piece], False
                 ),
-                self._pieces(count),
+                self.split(count),
             )
             return tuple(np.concatenate(arrays) for arrays in zip(*parts))
         length = np.full(count, np.inf)
@@ -181,19 +181,22 @@ class RayCaster:
                 lambda piece: self.segments_clear_local(
                     origins[piece], offsets[piece], ignore[piece], False
                 ),
-                self._pieces(count),
+                self.split(count),
             )
             return np.concatenate(parts)
         # float32 is what Embree computes in: build the occlusion rays in it directly
         offsets32 = np.asarray(offsets, dtype=np.float32)
         length = np.sqrt(np.einsum("ij,ij->i", offsets32, offsets32))
         clear = np.ones(count, dtype=bool)
-        rows = np.flatnonzero(length > 2.0 * RAY_EPSILON)
-        if len(rows) == 0:
+        long_enough = length > 2.0 * RAY_EPSILON
+        # the usual case, every segment long enough, needs no copies
+        rows = slice(None) if long_enough.all() else np.flatnonzero(long_enough)
+        if not long_enough.any():
             return clear
         directions = offsets32[rows] / length[rows, None]
         start = np.asarray(origins, dtype=np.float32)[rows] + np.float32(RAY_EPSILON) * directions
         occluded = self._occluded(start, directions, length[rows] - np.float32(2.0 * RAY_EPSILON))
+        rows = np.arange(count)[rows]
         suspects = rows[occluded]
         if len(suspects):
             _, facet = self.first_hit_local(
@@ -206,10 +209,23 @@ class RayCaster:
             clear[suspects] = facet < 0
         return clear
 
-    def _pieces(self, count):
-        """Contiguous slices that share ``count`` rays between the worker threads."""
-        pieces = min(self.threads, max(1, count // _MIN_RAYS_PER_THREAD))
-        bounds = np.linspace(0, count, pieces + 1).astype(int)
+    def split(self, rays, rays_per_item=1):
+        """Contiguous slices of the items of a batch of ``rays``, one per worker thread.
+
+        Parameters
+        ----------
+        rays : int
+            Rays in the batch.
+        rays_per_item : int
+            Rays each item casts; the slices index items.
+
+        Returns
+        -------
+        list of slice
+        """
+        items = rays // rays_per_item
+        pieces = min(self.threads, max(1, rays // _MIN_RAYS_PER_THREAD))
+        bounds = np.linspace(0, items, pieces + 1).astype(int)
         return [slice(bounds[i], bounds[i + 1]) for i in range(pieces)]
 
     def _intersect(self, origins, directions, limit):
