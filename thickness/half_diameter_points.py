@@ -76,6 +76,7 @@ def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, i
         going_on = ~(variation > tau)
         diameter[active[going_on]] = length[going_on]
         active = active[going_on]
-    points = P + 0.5 * diameter[:, None] * N
-    points[~np.isfinite(diameter)] = np.nan
+    points = np.full_like(P, np.nan)
+    hit = np.isfinite(diameter)
+    points[hit] = P[hit] + 0.5 * diameter[hit, None] * N[hit]
     return points, diameter
