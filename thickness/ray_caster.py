@@ -131,28 +131,34 @@ class RayCaster:
                 self.split(count),
             )
             return tuple(np.concatenate(arrays) for arrays in zip(*parts))
-        length = np.full(count, np.inf)
-        facet = np.full(count, -1, dtype=np.int64)
-        start = np.full(count, RAY_EPSILON)
-        pending = np.flatnonzero(start < limit)
+        # first pass: every ray from RAY_EPSILON along it, without gathering copies
+        hit_at, facet = self._intersect(
+            origins + RAY_EPSILON * directions, directions, limit - RAY_EPSILON
+        )
+        length = np.where(facet >= 0, RAY_EPSILON + hit_at, np.inf)
+        facet[(facet < 0) | (limit <= RAY_EPSILON)] = -1
+        length[facet < 0] = np.inf
         # a hit of the ray's own facet is a float32 rounding artefact: cast again past it
-        for _ in range(MAX_RECASTS + 1):
+        pending = np.flatnonzero((facet >= 0) & (facet == ignore))
+        start = length[pending] + RAY_EPSILON
+        length[pending], facet[pending] = np.inf, -1
+        for _ in range(MAX_RECASTS):
+            keep = start < limit[pending]
+            pending, start = pending[keep], start[keep]
             if len(pending) == 0:
                 break
-            along = start[pending]
             hit_at, hit_facet = self._intersect(
-                origins[pending] + along[:, None] * directions[pending],
+                origins[pending] + start[:, None] * directions[pending],
                 directions[pending],
-                limit[pending] - along,
+                limit[pending] - start,
             )
             hit = hit_facet >= 0
             own = hit & (hit_facet == ignore[pending])
             accept = hit & ~own
-            length[pending[accept]] = along[accept] + hit_at[accept]
+            length[pending[accept]] = start[accept] + hit_at[accept]
             facet[pending[accept]] = hit_facet[accept]
-            start[pending[own]] = along[own] + hit_at[own] + RAY_EPSILON
+            start = start[own] + hit_at[own] + RAY_EPSILON
             pending = pending[own]
-            pending = pending[start[pending] < limit[pending]]
         return length, facet
 
     def segments_clear_local(self, origins, offsets, ignore=None, split=True):

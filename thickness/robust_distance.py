@@ -88,10 +88,11 @@ def _scan(caster, tree, D, Q, N, facets, k, d_max):
         squared = np.einsum("ijk,ijk->ij", offset, offset)
         front = np.einsum("ijk,ik->ij", offset, N[active]) >= 0.0
         seen = np.zeros(front.shape, dtype=bool)
+        per_query = front.sum(axis=1)
         seen[front] = caster.segments_clear_local(
-            np.repeat(Q[active], front.sum(axis=1), axis=0),
-            offset[front],
-            np.repeat(facets[active], front.sum(axis=1)),
+            np.repeat(Q[active], per_query, axis=0),
+            offset.reshape(-1, 3) if per_query.sum() == front.size else offset[front],
+            np.repeat(facets[active], per_query),
             split=False,
         )
         blocking = front & ~seen & (squared >= d_max**2)
