@@ -1,1 +1,5 @@
-"""Placeholder package; filled by its own issue."""
+"""Figures, tables and the HTML report of the benchmark (the last stage of the data flow).
+
+Every figure step is one module with one public function (``fig07_sphere_torus.py``...)
+that is also a Snakemake ``script:``; the look shared by all of them is in :mod:`reports.style`.
+"""

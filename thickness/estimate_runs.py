@@ -60,7 +60,7 @@ def estimate_runs(mesh, runs_out, info_out, *, method, q, parameters, reference_
     if np.isnan(runs).all():
         raise ValueError(f"{method} gave no value on any facet of {mesh}")
     summary = {
-        "method": method, "mesh": str(mesh), "facets": int(len(F)), "q": int(q),
+        "method": method, "mesh": str(mesh), "facets": len(F), "q": int(q),
         "seeds": list(range(q)), "parameters": parameters,
         "n": infos[0]["n"], "k": infos[0]["k"],
         "k_over_n": held if held is not None else (
@@ -76,9 +76,8 @@ def estimate_runs(mesh, runs_out, info_out, *, method, q, parameters, reference_
             summary[key] = [i[key] for i in infos]
     with atomic_output(runs_out) as temporary:
         np.save(temporary, runs)
-    with atomic_output(info_out) as temporary:
-        with open(temporary, "w") as handle:
-            json.dump(summary, handle, indent=1, default=float)
+    with atomic_output(info_out) as temporary, open(temporary, "w") as handle:
+        json.dump(summary, handle, indent=1, default=float)
     print(f"{q} runs of {method} on {len(F)} facets in {summary['seconds_job']:.2f} s "
           f"(n={summary['n']}, k={summary['k']}) -> {runs_out}")
     return runs

@@ -1,0 +1,138 @@
+"""Every mesh a workflow config names: analytic shapes, the ellipsoid grid, files, pose sets."""
+
+import hashlib
+import inspect
+from pathlib import Path
+
+import numpy as np
+
+from .check_mesh import MeshError
+from .facet_truth import THICKNESS
+from .load_mesh import load_mesh
+from .shape import SHAPES, make_shape
+
+
+def mesh_catalog(config, root):
+    """Name -> description of every reference mesh of a (validated) workflow config.
+
+    * ``analytic:`` name -> ``{shape, params, resolution}``;
+    * ``ellipsoid_grid:`` the (lambda, mu, c) ellipsoids, named ``ellipsoid_{lambda}_{mu}``
+      unless a mesh of ``analytic:`` is the very same mesh (same shape, parameters and
+      resolution): then the grid cell takes that name and the mesh is made once;
+    * ``meshes:`` name -> file; ``pose_sets:`` name -> files with identical faces (the
+      first is the reference, the others are its poses).
+
+    Parameters
+    ----------
+    config : dict
+    root : str or Path
+        Relative file paths in the config are relative to this folder (the repository).
+
+    Returns
+    -------
+    dict
+        Name -> dict with ``kind`` ("analytic", "file" or "pose_set") and ``facets`` (int,
+        or None for a file that cannot be read now: its own job will fail and say why);
+        analytic: ``shape``, ``params`` (the exact thickness's parameters), ``resolution``,
+        ``grid`` ((lambda, mu) or None); file: ``file``; pose_set: ``files``.
+
+    Raises
+    ------
+    ValueError
+        Naming the config key: a name used twice, bad shape parameters.
+    """
+    root = Path(root)
+    catalog = {}
+    for name, entry in (config.get("analytic") or {}).items():
+        catalog[name] = _analytic(f"analytic.{name}", entry["shape"], entry.get("params", {}),
+                                  entry.get("resolution", {}), None)
+    grid = config.get("ellipsoid_grid") or {}
+    for lam in grid.get("lambda", []):
+        for mu in grid.get("mu", []):
+            params = {"a": float(lam), "b": float(mu), "c": float(grid.get("c", 1.0))}
+            entry = _analytic("ellipsoid_grid", "ellipsoid", params, grid.get("resolution", {}),
+                              (float(lam), float(mu)))
+            twin = next((n for n, e in catalog.items() if _same_mesh(e, entry)), None)
+            if twin is not None:
+                catalog[twin]["grid"] = entry["grid"]
+                continue
+            name = f"ellipsoid_{_number(lam)}_{_number(mu)}"
+            if name in catalog:
+                raise ValueError(f"config key analytic.{name}: the name is taken by the "
+                                 "ellipsoid grid; rename it")
+            catalog[name] = entry
+    for key in ("meshes", "pose_sets"):
+        for name, files in (config.get(key) or {}).items():
+            if name in catalog:
+                raise ValueError(f"config key {key}.{name}: mesh name {name!r} is used twice")
+            if key == "meshes":
+                path = _resolve(root, files)
+                catalog[name] = {"kind": "file", "file": str(path), "given": files,
+                                 "digest": _digest(path), "facets": _facets(path)}
+            else:
+                if len(files) < 2:
+                    raise ValueError(f"config key pose_sets.{name}: needs a reference and at "
+                                     "least one pose (2 files or more)")
+                paths = [_resolve(root, f) for f in files]
+                catalog[name] = {"kind": "pose_set", "files": [str(p) for p in paths],
+                                 "given": list(files), "digest": [_digest(p) for p in paths],
+                                 "facets": _facets(paths[0])}
+    return catalog
+
+
+def _analytic(key, shape, params, resolution, grid):
+    if shape not in SHAPES:
+        raise ValueError(f"config key {key}.shape: unknown shape {shape!r}: choose one of "
+                         f"{', '.join(sorted(SHAPES))}")
+    expected = list(inspect.signature(THICKNESS[shape]).parameters)[1:]
+    unknown = sorted(set(params) - set(expected))
+    missing = [p for p in expected if p not in params]
+    if unknown or missing:
+        raise ValueError(f"config key {key}.params: a {shape} takes exactly "
+                         f"{', '.join(expected)}" + (f"; unknown {', '.join(unknown)}" if unknown
+                                                     else f"; missing {', '.join(missing)}"))
+    allowed = [p for p in inspect.signature(SHAPES[shape]).parameters if p not in expected]
+    unknown = sorted(set(resolution) - set(allowed))
+    if unknown:
+        raise ValueError(f"config key {key}.resolution: a {shape} takes {', '.join(allowed)}; "
+                         f"unknown {', '.join(unknown)}")
+    params = {p: float(params[p]) for p in expected}
+    resolution = {p: int(v) for p, v in resolution.items()}
+    try:
+        _, F = make_shape(shape, **params, **resolution)
+    except ValueError as error:
+        raise ValueError(f"config key {key}: {error}") from None
+    return {"kind": "analytic", "shape": shape, "params": params, "resolution": resolution,
+            "grid": grid, "facets": len(F)}
+
+
+def _same_mesh(a, b):
+    if a["kind"] != "analytic" or a["shape"] != b["shape"] or a["params"] != b["params"]:
+        return False
+    defaults = {p: v.default for p, v in inspect.signature(SHAPES[a["shape"]]).parameters.items()
+                if v.default is not inspect.Parameter.empty}
+    return {**defaults, **a["resolution"]} == {**defaults, **b["resolution"]}
+
+
+def _number(x):
+    return np.format_float_positional(float(x), trim="-")
+
+
+def _resolve(root, given):
+    path = Path(given)
+    return path if path.is_absolute() else (root / path)
+
+
+def _digest(path):
+    """Content hash of a mesh file (a params entry: the job reruns when the file changes)."""
+    try:
+        return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
+    except OSError:
+        return "unreadable"
+
+
+def _facets(path):
+    try:
+        return len(load_mesh(path)[1])
+    except (MeshError, ValueError, OSError):
+        return None

@@ -1,0 +1,45 @@
+# Paper-scale benchmark (Section 5 of the paper, SPEC sections 7-9). Every key is described
+# in config/schema.yaml. Run: snakemake --cores 2
+q: 4
+methods: [sdf, t]
+sdf: {rays: 30, cone_angle: 60.0, smoothing_iterations: 3}
+t: {n_tilde: 100000, m: 72, rays: 5, cone_angle: 25.0, step: 2.0, tau: 0.8, iterations: 10, d_max: 0.2}
+estimate_threads: 1
+
+analytic:
+  sphere:  {shape: sphere,    params: {radius: 1.0},            resolution: {n_lon: 30, n_lat: 30}}
+  torus:   {shape: torus,     params: {R: 2.0, r: 0.5},         resolution: {n_u: 40, n_v: 40}}
+  cigar:   {shape: ellipsoid, params: {a: 0.2, b: 0.2, c: 1.0}, resolution: {n_lon: 100, n_lat: 100}}
+  plate:   {shape: ellipsoid, params: {a: 1.0, b: 0.2, c: 1.0}, resolution: {n_lon: 100, n_lat: 100}}
+  general: {shape: ellipsoid, params: {a: 0.5, b: 0.8, c: 1.0}, resolution: {n_lon: 100, n_lat: 100}}
+
+# 81 ellipsoids (lambda, mu, 1); cigar, plate and general are three of them, made once.
+ellipsoid_grid:
+  lambda: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
+  mu: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
+  c: 1.0
+  resolution: {n_lon: 100, n_lat: 100}
+
+meshes: {}
+pose_sets: {}
+
+benchmark_meshes: [sphere, torus, cigar, plate, general]
+distortion_seed: 0
+distortions:
+  noise: {levels: [0.0001, 0.0005, 0.001, 0.005, 0.01, 0.02]}
+  smoothing: {levels: [1, 2, 5, 10, 20]}
+  soup: {levels: [0, 0.1, 0.2, 0.3, 0.4, 0.5]}
+  simplification: {levels: [0.9, 0.5, 0.25, 0.1, 0.05, 0.01]}
+  remeshing: {levels: [0.5, 1, 2]}
+  quad_remeshing: {levels: [1]}
+  scaling: {levels: [0.001, 0.1, 10, 1000]}
+  rigid: {levels: [30, 90]}
+  pose: {levels: [15, 30, 60, 90], meshes: [cigar]}
+
+figures:
+  sphere: sphere
+  torus: torus
+  instability_mesh: general
+  closeup_mesh: general
+  closeup: {}
+  remeshing: quad_remeshing

@@ -1,0 +1,126 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: >
+  Configuration of the thickness-bench workflow (Snakefile). Every key has a default, so a
+  config file only states what it changes; a key that is not listed here stops the run
+  before any job, naming the key.
+type: object
+additionalProperties: false
+definitions:
+  resolution:
+    type: object
+    description: Mesh resolution keywords of the shape's builder (sphere/ellipsoid n_lon, n_lat; torus n_u, n_v).
+    additionalProperties: {type: integer, minimum: 3}
+    default: {}
+properties:
+  q:
+    type: integer
+    minimum: 2
+    default: 4
+    description: Seeded runs per (mesh, distortion, level, method); run i uses seed i (SPEC 1, 7).
+  methods:
+    type: array
+    items: {enum: [sdf, t]}
+    minItems: 1
+    uniqueItems: true
+    default: [sdf, t]
+    description: Estimators to run; "sdf" is delta_SDF, "t" the robust thickness.
+  sdf:
+    type: object
+    description: Keyword arguments of thickness.sdf (Table 3).
+    additionalProperties: false
+    default: {}
+    properties:
+      rays: {type: integer, minimum: 1, default: 30, description: Random rays per facet besides the normal ray.}
+      cone_angle: {type: number, exclusiveMinimum: 0, maximum: 90, default: 60.0, description: Cone half-opening in degrees.}
+      smoothing_iterations: {type: integer, minimum: 0, default: 3, description: Bilateral smoothing passes.}
+  t:
+    type: object
+    description: Keyword arguments of thickness.robust (Table 3). k follows Eq. 12 on a reference mesh; on its distorted versions k/n is held at the reference's value.
+    additionalProperties: false
+    default: {}
+    properties:
+      n_tilde: {type: number, exclusiveMinimum: 0, default: 100000, description: Normalised sampling size (Eq. 10).}
+      m: {type: number, exclusiveMinimum: 0, default: 72, description: Patch size in facets that sets k (Eq. 12).}
+      rays: {type: integer, minimum: 1, default: 5, description: Random rays per adaptive round.}
+      cone_angle: {type: number, exclusiveMinimum: 0, maximum: 90, default: 25.0, description: First half-opening in degrees.}
+      step: {type: number, minimum: 0, default: 2.0, description: Half-opening decrease per round in degrees.}
+      tau: {type: number, exclusiveMinimum: 0, default: 0.8, description: Relative variation that stops the cone from closing.}
+      iterations: {type: integer, minimum: 0, default: 10, description: Adaptive rounds after the first.}
+      d_max: {type: number, exclusiveMinimum: 0, default: 0.2, description: Search bound as a fraction of the bounding-box diagonal.}
+  estimate_threads:
+    type: integer
+    minimum: 1
+    default: 1
+    description: Ray-casting threads per estimate job (THICKNESS_THREADS); with 1, --cores N runs N estimate jobs side by side, which is faster than fewer jobs with more threads.
+  analytic:
+    type: object
+    description: Named analytic meshes, name -> shape, its exact-thickness parameters and its mesh resolution.
+    default: {}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [shape, params]
+      properties:
+        shape: {enum: [sphere, torus, ellipsoid], description: Analytic shape.}
+        params:
+          type: object
+          description: "sphere: radius; torus: R, r; ellipsoid: a, b, c."
+          additionalProperties: {type: number, exclusiveMinimum: 0}
+        resolution: {$ref: "#/definitions/resolution"}
+  ellipsoid_grid:
+    type: object
+    description: The accuracy grid of Figure 8, ellipsoids with semi-axes (lambda, mu, c), named ellipsoid_LAMBDA_MU unless a mesh of analytic is the same mesh (then it keeps that name and is made once).
+    additionalProperties: false
+    default: {}
+    properties:
+      lambda: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [], description: Semi-axes along x.}
+      mu: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [], description: Semi-axes along y.}
+      c: {type: number, exclusiveMinimum: 0, default: 1.0, description: Semi-axis along z.}
+      resolution: {$ref: "#/definitions/resolution"}
+  meshes:
+    type: object
+    description: Real meshes, name -> file (absolute, or relative to the repository root, e.g. ../shared/meshes/fish.obj).
+    default: {}
+    additionalProperties: {type: string}
+  pose_sets:
+    type: object
+    description: Pose sets, name -> files with identical faces; the first file is the reference mesh, the others its poses (distortion pose_set, level = index).
+    default: {}
+    additionalProperties: {type: array, items: {type: string}, minItems: 2}
+  benchmark_meshes:
+    type: array
+    items: {type: string}
+    default: []
+    description: Meshes every distortion is applied to, unless the distortion lists its own.
+  distortion_seed:
+    type: integer
+    minimum: 0
+    default: 0
+    description: Seed of the random distortions (noise).
+  distortions:
+    type: object
+    description: Distortion name (a module registered in distortions/) -> its levels and, optionally, its meshes. Levels under 100 facets of a simplification are skipped while the DAG is built.
+    default: {}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      properties:
+        levels: {type: array, items: {type: number}, default: [], description: Levels in the distortion's unit (distortions.level_label), mildest first.}
+        meshes: {type: array, items: {type: string}, description: Meshes to distort instead of benchmark_meshes.}
+  figures:
+    type: object
+    description: Which meshes the figures show.
+    additionalProperties: false
+    default: {}
+    properties:
+      sphere: {type: string, default: sphere, description: The unit sphere of Figure 7.}
+      torus: {type: string, default: torus, description: The torus of Figure 7.}
+      gallery: {type: array, items: {type: string}, description: "Meshes of Figure 6 (default: the named analytic meshes, the real meshes and the pose-set references)."}
+      instability_mesh: {type: string, default: general, description: Mesh of the local instability panel of Figure 9.}
+      closeup:
+        type: object
+        description: Distortion -> the mesh of the local-error panels of its figure (default closeup_mesh).
+        default: {}
+        additionalProperties: {type: string}
+      closeup_mesh: {type: string, default: general, description: Default mesh of the local-error panels.}
+      remeshing: {type: string, default: quad_remeshing, description: "Distortion of Figure 16's coloured mesh and of the summary's remeshing rows (quad_remeshing: the paper's route through quads)."}

@@ -1,0 +1,29 @@
+# The whole DAG in miniature: every figure and table, in under 3 minutes on 2 cores.
+#   snakemake --cores 2 --configfile config/smoke.yaml
+# Merged over config/config.yaml: dictionaries are merged key by key, lists are replaced.
+q: 2
+t: {n_tilde: 10000}
+analytic:
+  sphere:  {shape: sphere,    params: {radius: 1.0},            resolution: {n_lon: 16, n_lat: 16}}
+  torus:   {shape: torus,     params: {R: 2.0, r: 0.5},         resolution: {n_u: 20, n_v: 20}}
+  cigar:   {shape: ellipsoid, params: {a: 0.2, b: 0.2, c: 1.0}, resolution: {n_lon: 40, n_lat: 40}}
+  plate:   {shape: ellipsoid, params: {a: 1.0, b: 0.2, c: 1.0}, resolution: {n_lon: 40, n_lat: 40}}
+  general: {shape: ellipsoid, params: {a: 0.5, b: 0.8, c: 1.0}, resolution: {n_lon: 40, n_lat: 40}}
+ellipsoid_grid:
+  lambda: [0.2, 1.0]
+  mu: [0.2, 1.0]
+  resolution: {n_lon: 40, n_lat: 40}
+benchmark_meshes: [sphere, cigar]
+distortions:
+  noise: {levels: [0.001, 0.01]}
+  smoothing: {levels: [1, 5]}
+  soup: {levels: [0.1, 0.4]}
+  simplification: {levels: [0.5, 0.1]}
+  remeshing: {levels: [1]}
+  quad_remeshing: {levels: [1]}
+  scaling: {levels: [0.001, 1000]}
+  rigid: {levels: [90]}
+  pose: {levels: [30, 90], meshes: [cigar]}
+figures:
+  instability_mesh: cigar
+  closeup_mesh: cigar

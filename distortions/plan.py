@@ -1,0 +1,86 @@
+"""Which distorted meshes a workflow config asks for, with their canonical level strings."""
+
+import numpy as np
+
+from . import names
+from .simplification import MIN_FACETS
+
+#: The distortion name of the poses read from the files of a ``pose_sets:`` entry (level =
+#: the pose's index in the list, 1 for the first pose after the reference).
+POSE_SET = "pose_set"
+
+
+def plan(config, catalog):
+    """The (mesh, distortion, level) triples of the benchmarks, and the levels skipped.
+
+    Every distortion of ``config["distortions"]`` is applied at each of its ``levels`` to
+    each mesh of its ``meshes`` (default: ``config["benchmark_meshes"]``); each pose set of
+    the catalog adds its poses as distortion :data:`POSE_SET`. A simplification level that
+    would leave fewer than 100 facets (``round(level * facets) < 100``, the check of
+    :func:`distortions.simplification.apply`) is skipped here, while the DAG is built, and
+    reported, so the DAG stays static and holds no job bound to fail.
+
+    Levels become path components by :func:`level_string`, so the same config always
+    gives the same paths.
+
+    Parameters
+    ----------
+    config : dict
+        A validated workflow config.
+    catalog : dict
+        From :func:`analytic.mesh_catalog.mesh_catalog`.
+
+    Returns
+    -------
+    jobs : list of (str, str, str)
+        ``(mesh, distortion, level)``, in config order.
+    skipped : list of dict
+        ``mesh, distortion, level, facets, reason`` of every pruned level.
+
+    Raises
+    ------
+    ValueError
+        Naming the config key: an unknown distortion or mesh.
+    """
+    registered = names()
+    jobs, skipped = [], []
+    default_meshes = list(config.get("benchmark_meshes") or [])
+    for mesh in default_meshes:
+        if mesh not in catalog:
+            raise ValueError(f"config key benchmark_meshes: unknown mesh {mesh!r}: choose "
+                             f"among {', '.join(catalog)}")
+    for name, entry in (config.get("distortions") or {}).items():
+        if name not in registered:
+            raise ValueError(f"config key distortions.{name}: unknown distortion {name!r}: "
+                             f"registered are {', '.join(registered)}")
+        meshes = entry.get("meshes")
+        meshes = default_meshes if meshes is None else meshes
+        for mesh in meshes:
+            if mesh not in catalog:
+                raise ValueError(f"config key distortions.{name}.meshes: unknown mesh "
+                                 f"{mesh!r}: choose among {', '.join(catalog)}")
+            facets = catalog[mesh].get("facets")
+            for level in entry.get("levels", []):
+                text = level_string(level)
+                if name == "simplification" and facets is not None:
+                    kept = round(float(level) * facets)
+                    if 0 < float(level) <= 1 and kept < MIN_FACETS:
+                        skipped.append({
+                            "mesh": mesh, "distortion": name, "level": text, "facets": facets,
+                            "reason": f"keeps {kept} of {facets} facets, fewer than {MIN_FACETS}",
+                        })
+                        continue
+                jobs.append((mesh, name, text))
+    for mesh, entry in catalog.items():
+        if entry["kind"] == "pose_set":
+            jobs.extend((mesh, POSE_SET, str(i)) for i in range(1, len(entry["files"])))
+    return jobs, skipped
+
+
+def level_string(level):
+    """Canonical path form of a level: the shortest decimal that reads back as the same float.
+
+    No exponent and no trailing zeros: 0.0001 -> "0.0001", 1e3 -> "1000", 20 -> "20",
+    0.5 -> "0.5". ``float(level_string(x)) == float(x)`` for every finite ``x``.
+    """
+    return np.format_float_positional(float(level), trim="-")

@@ -1,0 +1,61 @@
+# Stage 2: the distorted meshes of the benchmarks (Section 5.3), one job per (mesh, distortion,
+# level). The distortions and their levels come from the config and the registry in
+# distortions/__init__.py: adding a distortion edits no rule.
+
+import distortions as _distortions
+
+DISTORTED_MESHES = [f"results/meshes/{m}/{d}/{l}.ply" for m, d, l in DISTORTED]
+
+
+def pose_file(wildcards):
+    """The file of pose number ``level`` of a pose set (relative to the working directory)."""
+    return os.path.relpath(MESHES[wildcards.mesh]["files"][int(wildcards.level)])
+
+
+def pose_digest(wildcards):
+    return MESHES[wildcards.mesh]["digest"][int(wildcards.level)]
+
+
+rule distort:
+    input:
+        mesh="results/meshes/{mesh}/reference.ply",
+    output:
+        mesh="results/meshes/{mesh}/{distortion}/{level}.ply",
+    wildcard_constraints:
+        distortion=_alternatives(_distortions.names()),
+    params:
+        seed=config["distortion_seed"],
+        code=CODE["distortions"],
+    log:
+        "results/logs/distort/{mesh}/{distortion}/{level}.log",
+    script:
+        "distorted_mesh.py"
+
+
+rule pose_set_mesh:
+    input:
+        mesh="results/meshes/{mesh}/reference.ply",
+    output:
+        mesh="results/meshes/{mesh}/" + POSE_SET + "/{level}.ply",
+    wildcard_constraints:
+        level=r"[1-9][0-9]*",
+    params:
+        seed=config["distortion_seed"],
+        pose_file=pose_file,
+        digest=pose_digest,
+        code=CODE["distortions"],
+    log:
+        "results/logs/distort/{mesh}/" + POSE_SET + "/{level}.log",
+    script:
+        "distorted_mesh.py"
+
+
+rule skipped_table:
+    output:
+        "results/tables/skipped.csv",
+    params:
+        skipped=SKIPPED,
+    log:
+        "results/logs/tables/skipped.log",
+    script:
+        "skipped_table.py"

@@ -1,0 +1,33 @@
+"""Workflow step: the distortion levels left out while the DAG was built, and why."""
+
+import pandas as pd
+
+from analytic import atomic_output
+from analytic.workflow_step import run_step
+
+COLUMNS = ["mesh", "distortion", "level", "facets", "reason"]
+
+
+def skipped_table(skipped, out):
+    """Write ``skipped.csv`` (one row per skipped level; header only when none was).
+
+    Parameters
+    ----------
+    skipped : list of dict
+        From :func:`distortions.plan.plan`.
+    out : str or Path
+    """
+    frame = pd.DataFrame(list(skipped), columns=COLUMNS)
+    with atomic_output(out) as temporary:
+        frame.to_csv(temporary, index=False)
+    for row in skipped:
+        print(f"skipped {row['distortion']} at {row['level']} on {row['mesh']}: {row['reason']}")
+    return frame
+
+
+def _main(snakemake):
+    skipped_table(snakemake.params.skipped, snakemake.output[0])
+
+
+if "snakemake" in globals():
+    run_step(snakemake, _main)  # noqa: F821

@@ -1,0 +1,31 @@
+"""Writing the workflow's tables: long form, deterministic text, atomic."""
+
+import numpy as np
+import pandas as pd
+
+from analytic import atomic_output
+
+#: Enough digits to tell any two different runs apart, few enough to stay readable.
+FLOAT_FORMAT = "%.10g"
+
+
+def write_table(rows, columns, path):
+    """Write ``rows`` (dicts) as CSV with ``columns`` in that order; NaN is an empty cell."""
+    frame = pd.DataFrame(list(rows), columns=columns)
+    with atomic_output(path) as temporary:
+        frame.to_csv(temporary, index=False, float_format=FLOAT_FORMAT)
+    print(f"{len(frame)} rows -> {path}")
+    return frame
+
+
+def level_value(level):
+    """The level of a row as a float (NaN for an undistorted reference)."""
+    return np.nan if level in (None, "") else float(level)
+
+
+def load_runs(path):
+    """A ``(q, nf)`` runs array written by the estimate step."""
+    runs = np.load(path)
+    if runs.ndim != 2:
+        raise ValueError(f"{path}: expected a (q, nf) array, got shape {runs.shape}")
+    return runs

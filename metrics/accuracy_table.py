@@ -1,0 +1,39 @@
+"""Workflow step: the global accuracy of every analytic reference mesh (Eq. 6, 7)."""
+
+import numpy as np
+
+from analytic.workflow_step import run_step
+from metrics import accuracy
+from metrics._table import load_runs, write_table
+
+COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets"]
+
+
+def accuracy_table(rows, out):
+    """Write ``accuracy.csv``: one row per (mesh, method), ``value`` the global accuracy.
+
+    Parameters
+    ----------
+    rows : list of dict
+        ``mesh, method, runs`` (path of the (q, nf) runs), ``truth`` (path of g(f)).
+    out : str or Path
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
+    table = []
+    for row in rows:
+        metric = accuracy(load_runs(row["runs"]), np.load(row["truth"]))
+        table.append({"mesh": row["mesh"], "distortion": "none", "level": np.nan,
+                      "method": row["method"], "value": metric.global_value,
+                      "left_out": metric.left_out, "facets": metric.facets})
+    return write_table(table, COLUMNS, out)
+
+
+def _main(snakemake):
+    accuracy_table(snakemake.params.rows, snakemake.output[0])
+
+
+if "snakemake" in globals():
+    run_step(snakemake, _main)  # noqa: F821

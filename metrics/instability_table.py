@@ -1,0 +1,40 @@
+"""Workflow step: the global instability of every set of runs (Eq. 4, 5)."""
+
+from analytic.workflow_step import run_step
+from metrics import instability
+from metrics._table import level_value, load_runs, write_table
+
+COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets", "q"]
+
+
+def instability_table(rows, out):
+    """Write ``instability.csv``: one row per (mesh, distortion, level, method).
+
+    Parameters
+    ----------
+    rows : list of dict
+        ``mesh, distortion`` ("none" for the reference), ``level`` (string, "" for the
+        reference), ``method, runs``.
+    out : str or Path
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
+    table = []
+    for row in rows:
+        runs = load_runs(row["runs"])
+        metric = instability(runs)
+        table.append({"mesh": row["mesh"], "distortion": row["distortion"],
+                      "level": level_value(row["level"]), "method": row["method"],
+                      "value": metric.global_value, "left_out": metric.left_out,
+                      "facets": metric.facets, "q": runs.shape[0]})
+    return write_table(table, COLUMNS, out)
+
+
+def _main(snakemake):
+    instability_table(snakemake.params.rows, snakemake.output[0])
+
+
+if "snakemake" in globals():
+    run_step(snakemake, _main)  # noqa: F821

@@ -1,0 +1,47 @@
+"""Workflow step: the global error of every distorted mesh against its reference (Eq. 8, 9)."""
+
+import numpy as np
+
+from analytic.workflow_step import run_step
+from metrics import robustness
+from metrics._table import level_value, load_runs, write_table
+
+COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets",
+           "local_median", "local_p90", "local_max", "mapping"]
+
+
+def robustness_table(rows, out):
+    """Write ``robustness.csv``: global error R and quantiles of the local error R(f).
+
+    Parameters
+    ----------
+    rows : list of dict
+        ``mesh, distortion, level, method, reference, distorted`` (runs paths) and
+        ``mapping`` (path of the nearest-facet map, or None for one-to-one distortions).
+    out : str or Path
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
+    table = []
+    for row in rows:
+        mapping = np.load(row["mapping"]) if row.get("mapping") else None
+        metric = robustness(load_runs(row["reference"]), load_runs(row["distorted"]), mapping)
+        local = metric.local[np.isfinite(metric.local)]
+        quantiles = np.quantile(local, [0.5, 0.9, 1.0]) if local.size else [np.nan] * 3
+        table.append({"mesh": row["mesh"], "distortion": row["distortion"],
+                      "level": level_value(row["level"]), "method": row["method"],
+                      "value": metric.global_value, "left_out": metric.left_out,
+                      "facets": metric.facets, "local_median": quantiles[0],
+                      "local_p90": quantiles[1], "local_max": quantiles[2],
+                      "mapping": "identity" if mapping is None else "nearest"})
+    return write_table(table, COLUMNS, out)
+
+
+def _main(snakemake):
+    robustness_table(snakemake.params.rows, snakemake.output[0])
+
+
+if "snakemake" in globals():
+    run_step(snakemake, _main)  # noqa: F821

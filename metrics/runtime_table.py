@@ -1,0 +1,50 @@
+"""Workflow step: seconds per run of every estimate job (not deterministic: timings)."""
+
+import json
+
+import numpy as np
+import pandas as pd
+
+from analytic.workflow_step import run_step
+from metrics._table import level_value, write_table
+
+COLUMNS = ["mesh", "distortion", "level", "method", "facets", "q", "n", "seconds_per_run",
+           "job_seconds", "max_rss_mb"]
+
+
+def runtime_table(rows, out):
+    """Write ``runtime.csv`` from the estimate jobs' info JSON and ``benchmark:`` files.
+
+    ``seconds_per_run`` is the estimator's own mean time per seeded run; ``job_seconds`` is
+    the whole job's wall time from Snakemake's benchmark file (start-up and I/O included).
+
+    Parameters
+    ----------
+    rows : list of dict
+        ``mesh, distortion, level, method, info`` (JSON path), ``benchmark`` (TSV path).
+    out : str or Path
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
+    table = []
+    for row in rows:
+        with open(row["info"]) as handle:
+            info = json.load(handle)
+        bench = pd.read_csv(row["benchmark"], sep="\t")
+        table.append({"mesh": row["mesh"], "distortion": row["distortion"],
+                      "level": level_value(row["level"]), "method": row["method"],
+                      "facets": info["facets"], "q": info["q"], "n": info["n"],
+                      "seconds_per_run": float(np.mean(info["seconds"])),
+                      "job_seconds": float(bench["s"].iloc[-1]),
+                      "max_rss_mb": float(pd.to_numeric(bench["max_rss"], errors="coerce").iloc[-1])})
+    return write_table(table, COLUMNS, out)
+
+
+def _main(snakemake):
+    runtime_table(snakemake.params.rows, snakemake.output[0])
+
+
+if "snakemake" in globals():
+    run_step(snakemake, _main)  # noqa: F821

@@ -1,0 +1,24 @@
+"""Loading runs and local metrics for the figures."""
+
+import numpy as np
+
+from metrics import robustness
+
+
+def facet_means(path):
+    """Per-facet mean over the runs of a ``(q, nf)`` runs file."""
+    runs = np.load(path)
+    with np.errstate(invalid="ignore"):
+        return np.nanmean(runs, axis=0) if np.isfinite(runs).any() else runs[0]
+
+
+def local_error(reference, distorted, mapping=None):
+    """Local error R(f) (fraction) over the reference facets, NaN where left out."""
+    m = np.load(mapping) if mapping else None
+    return robustness(np.load(reference), np.load(distorted), m).local
+
+
+def positive(values):
+    """The finite, strictly positive entries (what a log axis can show)."""
+    values = np.asarray(values, dtype=np.float64)
+    return values[np.isfinite(values) & (values > 0)]

@@ -1,0 +1,50 @@
+"""Figure 7: distribution of delta_SDF and t on the sphere and the torus."""
+
+import matplotlib.pyplot as plt
+import numpy as np
+
+from analytic.workflow_step import run_step
+from metrics import histogram, instability, shared_bins
+from reports.style import METHOD_COLOR, METHOD_LABEL, THICKNESS_UNIT, save_figure
+
+
+def fig07_sphere_torus(panels, png, pdf):
+    """Normalised per-facet histograms of both methods, the exact thickness marked.
+
+    Parameters
+    ----------
+    panels : list of dict
+        ``title, truth`` (path of g(f)), ``runs`` ({method: runs path}).
+    png, pdf : str or Path
+    """
+    figure, axes = plt.subplots(1, len(panels), figsize=(6.2 * len(panels), 4.4), squeeze=False)
+    for ax, panel in zip(axes[0], panels):
+        truth = np.load(panel["truth"])
+        means = {m: np.nanmean(np.load(p), axis=0) for m, p in panel["runs"].items()}
+        edges = shared_bins(np.concatenate(list(means.values())), truth, bins=48)
+        for method, mu in means.items():
+            mass, _ = histogram(mu, edges)
+            level = instability(np.load(panel["runs"][method])).global_value
+            ax.stairs(100 * mass, edges, fill=True, alpha=0.45, color=METHOD_COLOR[method],
+                      label=f"{METHOD_LABEL[method]}: median {np.nanmedian(mu):.3f}, "
+                            f"$I^q$ = {100 * level:.2f}%")
+        low, high = truth.min(), truth.max()
+        if np.isclose(low, high):
+            ax.axvline(low, color="k", ls="--", lw=1.5, label=f"exact thickness {low:g}")
+        else:
+            ax.axvspan(low, high, color="k", alpha=0.12, label=f"exact thickness {low:.3g}-{high:.3g}")
+        ax.set_xlabel(THICKNESS_UNIT)
+        ax.set_ylabel("facets (% per bin)")
+        ax.set_title(panel["title"])
+        ax.legend(loc="upper left")
+    figure.suptitle("Figure 7: per-facet distribution of the estimates against the exact thickness")
+    figure.tight_layout()
+    save_figure(figure, png, pdf)
+
+
+def _main(snakemake):
+    fig07_sphere_torus(snakemake.params.panels, snakemake.output.png, snakemake.output.pdf)
+
+
+if "snakemake" in globals():
+    run_step(snakemake, _main)  # noqa: F821

@@ -1,0 +1,61 @@
+"""Figure 8: global accuracy over the (lambda, mu) ellipsoid grid, for t and delta_SDF."""
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from analytic.workflow_step import run_step
+from reports.style import ERROR_CMAP, METHOD_LABEL, save_figure
+
+
+def fig08_ellipsoids(accuracy, meshes, png, pdf, methods=("t", "sdf")):
+    """Two maps of the global accuracy (%) on one colour scale, the values in the cells.
+
+    Parameters
+    ----------
+    accuracy, meshes : str or Path
+        ``accuracy.csv`` and ``meshes.csv``.
+    png, pdf : str or Path
+    methods : sequence of str
+    """
+    acc = pd.read_csv(accuracy)
+    grid = pd.read_csv(meshes).dropna(subset=["lambda", "mu"])[["mesh", "lambda", "mu"]]
+    data = acc.merge(grid, on="mesh")
+    lams, mus = np.sort(grid["lambda"].unique()), np.sort(grid["mu"].unique())
+    maps = {}
+    for method in methods:
+        table = np.full((len(mus), len(lams)), np.nan)
+        for _, row in data[data["method"] == method].iterrows():
+            table[np.searchsorted(mus, row["mu"]), np.searchsorted(lams, row["lambda"])] = 100 * row["value"]
+        maps[method] = table
+    high = np.nanmax([np.nanmax(t) for t in maps.values()]) if data.size else 1.0
+    size = max(4.2, 0.62 * len(lams) + 1.5)
+    figure, axes = plt.subplots(1, len(methods), figsize=(size * len(methods) + 1.2, size),
+                                squeeze=False, constrained_layout=True)
+    for ax, method in zip(axes[0], methods):
+        image = ax.imshow(maps[method], origin="lower", cmap=ERROR_CMAP, vmin=0, vmax=high)
+        for (i, j), value in np.ndenumerate(maps[method]):
+            if np.isfinite(value):
+                ax.text(j, i, f"{value:.1f}", ha="center", va="center", fontsize=7.5,
+                        color="white" if value < 0.6 * high else "black")
+        ax.set_xticks(range(len(lams)), [f"{v:g}" for v in lams])
+        ax.set_yticks(range(len(mus)), [f"{v:g}" for v in mus])
+        ax.set_xlabel(r"semi-axis $\lambda$ along x (c = 1)")
+        ax.set_ylabel(r"semi-axis $\mu$ along y")
+        ax.grid(False)
+        mean = np.nanmean(maps[method])
+        ax.set_title(f"{METHOD_LABEL[method]}: mean {mean:.2f}%")
+    bar = figure.colorbar(image, ax=axes[0].tolist(), shrink=0.85)
+    bar.set_label("global accuracy: mean relative error to the exact thickness (%)")
+    figure.suptitle(f"Figure 8: accuracy on the {len(grid)} ellipsoids "
+                    r"$(\lambda, \mu, 1)$, one colour scale for both methods")
+    save_figure(figure, png, pdf)
+
+
+def _main(snakemake):
+    fig08_ellipsoids(snakemake.input.accuracy, snakemake.input.meshes, snakemake.output.png,
+                     snakemake.output.pdf, methods=snakemake.params.methods)
+
+
+if "snakemake" in globals():
+    run_step(snakemake, _main)  # noqa: F821

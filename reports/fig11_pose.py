@@ -1,0 +1,75 @@
+"""Figure 11: robustness to pose, delta_SDF against t, and the worst pose's local error."""
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from analytic.workflow_step import run_step
+from reports._data import local_error, positive
+from reports.style import ERROR_UNIT, MARKERS, METHOD_COLOR, METHOD_LABEL, save_figure
+
+
+def fig11_pose(table, poses, png, pdf):
+    """(a) global error per pose, delta_SDF against t; (b) local error of the worst pose.
+
+    Parameters
+    ----------
+    table : str or Path
+        ``robustness.csv``.
+    poses : list of dict
+        ``mesh, distortion, level`` and ``runs``: {method: {"reference": path,
+        "distorted": path}} of every pose.
+    png, pdf : str or Path
+    """
+    data = pd.read_csv(table)
+    data = data[data["distortion"].isin(["pose", "pose_set"])]
+    pivot = data.pivot_table(index=["mesh", "distortion", "level"], columns="method",
+                             values="value") * 100
+    figure, (a, b) = plt.subplots(1, 2, figsize=(12, 5.2))
+    for i, (mesh, group) in enumerate(pivot.groupby(level=0, sort=False)):
+        a.scatter(group["t"], group["sdf"], s=40, marker=MARKERS[i % len(MARKERS)],
+                  color=METHOD_COLOR["t"], label=mesh)
+        for (_, distortion, level), row in group.iterrows():
+            tag = f"{level:g} deg" if distortion == "pose" else f"pose {level:g}"
+            a.annotate(tag, (row["t"], row["sdf"]), fontsize=7, xytext=(3, 3),
+                       textcoords="offset points")
+    values = pivot.to_numpy().ravel()
+    low, high = 0.0, np.nanmax(values) * 1.15 if values.size else 1.0
+    a.plot([low, high], [low, high], "k--", lw=1, label="y = x")
+    a.set_xlim(low, high)
+    a.set_ylim(low, high)
+    a.set_xlabel(f"global error of {METHOD_LABEL['t']} (%)")
+    a.set_ylabel(f"global error of {METHOD_LABEL['sdf']} (%)")
+    a.set_title(f"(a) global error $R^q$ per pose: at most {pivot['t'].max():.2f}% (t), "
+                f"{pivot['sdf'].max():.2f}% (" + r"$\delta_{SDF}$)")
+    a.legend(loc="upper left")
+    worst = pivot.mean(axis=1).idxmax()
+    entry = next(p for p in poses if (p["mesh"], p["distortion"], float(p["level"])) == worst)
+    local = {m: 100 * local_error(r["reference"], r["distorted"]) for m, r in entry["runs"].items()}
+    shown = np.concatenate([positive(v) for v in local.values()])
+    edges = np.logspace(np.log10(shown.min()), np.log10(shown.max()), 40)
+    for method, values in local.items():
+        b.hist(positive(values), bins=edges, histtype="stepfilled", alpha=0.45,
+               color=METHOD_COLOR[method], weights=np.full(positive(values).size,
+                                                           100.0 / max(1, values.size)),
+               label=f"{METHOD_LABEL[method]}: mean {np.nanmean(values):.2f}%, "
+                     f"max {np.nanmax(values):.1f}%")
+    b.set_xscale("log")
+    b.set_xlabel(f"local error $R^q(f)$, {ERROR_UNIT}")
+    b.set_ylabel("facets (% per bin)")
+    mesh, distortion, level = worst
+    b.set_title(f"(b) local error of the worst pose: {mesh}, "
+                + (f"bend {level:g} deg" if distortion == "pose" else f"pose {level:g}"))
+    b.legend(loc="upper left")
+    figure.suptitle("Figure 11: robustness to pose (above the diagonal: t more consistent)")
+    figure.tight_layout()
+    save_figure(figure, png, pdf)
+
+
+def _main(snakemake):
+    fig11_pose(snakemake.input.table, snakemake.params.poses, snakemake.output.png,
+               snakemake.output.pdf)
+
+
+if "snakemake" in globals():
+    run_step(snakemake, _main)  # noqa: F821

@@ -1,0 +1,104 @@
+"""Figures 12 to 15: global error against level, local-error curves, the coloured mesh."""
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+from matplotlib import colormaps
+from matplotlib.colors import LogNorm
+
+import distortions
+from analytic.read_ply import read_ply
+from analytic.workflow_step import run_step
+from reports._data import local_error, positive
+from reports.render import draw_mesh
+from reports.style import ERROR_CMAP, ERROR_UNIT, MARKERS, METHOD_COLOR, METHOD_LABEL, save_figure
+from thickness.write_colored_ply import write_colored_ply
+
+
+def fig_distortion(title, distortion, table, closeup, png, pdf, colored):
+    """The three panels of a distortion benchmark figure (Figures 12 to 15 of the paper).
+
+    (a) global error against level for every benchmark mesh, colour = method, marker =
+    mesh; (b) sorted local error of t per level on the close-up mesh, log axis; (c) the
+    close-up mesh at the strongest level (the last level of the config) coloured by the
+    local error of t (on the reference mesh when the distortion re-tessellates).
+
+    Parameters
+    ----------
+    title : str
+    distortion : str
+    table : str or Path
+        ``robustness.csv``.
+    closeup : dict
+        ``mesh, reference_ply`` and ``levels``: list of {``level, ply, reference, distorted,
+        mapping``} for t, mildest first.
+    png, pdf : str or Path
+    colored : str or Path
+        PLY of panel (c), for MeshLab.
+    """
+    data = pd.read_csv(table)
+    data = data[data["distortion"] == distortion]
+    figure = plt.figure(figsize=(17, 5.3))
+    a = figure.add_subplot(1, 3, 1)
+    for i, (mesh, group) in enumerate(data.groupby("mesh", sort=False)):
+        for method, rows in group.groupby("method", sort=False):
+            rows = rows.sort_values("level")
+            a.plot(rows["level"], 100 * rows["value"], marker=MARKERS[i % len(MARKERS)],
+                   color=METHOD_COLOR[method], ls="-" if method == "t" else ":",
+                   label=f"{mesh}, {METHOD_LABEL[method]}")
+    levels = data["level"].to_numpy()
+    if levels.size and levels.min() > 0 and levels.max() / levels.min() > 20:
+        a.set_xscale("log")
+    if len(data) and (data["value"] > 0).all():
+        a.set_yscale("log")
+    a.set_xlabel(distortions.level_label(distortion))
+    a.set_ylabel(f"global error $R^q$, {ERROR_UNIT}")
+    a.set_title("(a) global error against level")
+    a.legend(fontsize=7, ncol=2, loc="best")
+
+    b = figure.add_subplot(1, 3, 2)
+    ramp = colormaps["viridis"]
+    locals_ = []
+    for i, entry in enumerate(closeup["levels"]):
+        local = 100 * local_error(entry["reference"], entry["distorted"], entry.get("mapping"))
+        locals_.append(local)
+        values = np.sort(positive(local))
+        b.plot(100 * np.arange(1, values.size + 1) / values.size, values,
+               color=ramp(i / max(1, len(closeup["levels"]) - 1)),
+               label=f"level {entry['level']}: mean {np.nanmean(local):.2f}%")
+    b.set_yscale("log")
+    b.set_xlabel("facets sorted by local error (% of the facets)")
+    b.set_ylabel(f"local error $R^q(f)$ of t, {ERROR_UNIT}")
+    b.set_title(f"(b) local error of t per level on {closeup['mesh']}")
+    b.legend(fontsize=7.5, loc="upper left")
+
+    c = figure.add_subplot(1, 3, 3, projection="3d")
+    last = closeup["levels"][-1]
+    local = locals_[-1]
+    if distortions.one_to_one(distortion):
+        V, F = read_ply(last["ply"])
+        where = f"the distorted mesh at level {last['level']}"
+    else:
+        V, F = read_ply(closeup["reference_ply"])
+        where = f"the reference mesh (level {last['level']} re-tessellates)"
+    shown = positive(local)
+    norm = LogNorm(max(shown.min(), shown.max() * 1e-4), shown.max()) if shown.size else None
+    write_colored_ply(colored, V, F, np.log10(np.maximum(local, norm.vmin)) if norm else local,
+                      colormap=ERROR_CMAP)
+    mappable = draw_mesh(c, V, F, np.maximum(local, norm.vmin), norm, ERROR_CMAP)
+    bar = figure.colorbar(mappable, ax=c, shrink=0.7, pad=0.05)
+    bar.set_label(f"local error of t, {ERROR_UNIT}")
+    c.set_title(f"(c) {closeup['mesh']}: local error of t on\n{where}", fontsize=10)
+    figure.suptitle(title)
+    figure.tight_layout()
+    save_figure(figure, png, pdf)
+
+
+def _main(snakemake):
+    fig_distortion(snakemake.params.title, snakemake.params.distortion, snakemake.input.table,
+                   snakemake.params.closeup, snakemake.output.png, snakemake.output.pdf,
+                   snakemake.output.colored)
+
+
+if "snakemake" in globals():
+    run_step(snakemake, _main)  # noqa: F821

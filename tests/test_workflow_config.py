@@ -1,0 +1,54 @@
+"""The workflow's config is checked before any job: a wrong key or value stops it, named."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def dry_run(tmp_path, text, *extra):
+    config = tmp_path / "config.yaml"
+    config.write_text(text)
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"), "--directory",
+         str(tmp_path), "-n", *extra, "--configfile", str(config)],
+        capture_output=True, text=True, check=False)
+
+
+@pytest.mark.parametrize("text, named", [
+    ("qq: 3\n", "'qq' was unexpected"),
+    ("q: four\n", "key q:"),
+    ("q: 1\n", "key q:"),
+    ("t: {rayz: 5}\n", "key t:"),
+    ("methods: [sdf, tt]\n", "key methods.1:"),
+    ("distortions: {noise: {levels: [0.1], level: 3}}\n", "key distortions.noise:"),
+    ("distortions: {nois: {levels: [0.1]}}\n", "distortions.nois"),
+    ("benchmark_meshes: [sphere, spheer]\n", "benchmark_meshes"),
+    ("analytic: {sphere: {shape: sphere, params: {radius: 1.0, r: 2.0}}}\n",
+     "analytic.sphere.params"),
+    ("figures: {closeup_mesh: nowhere}\n", "figures.closeup_mesh"),
+])
+def test_a_wrong_key_or_value_stops_the_run_naming_it(tmp_path, text, named):
+    done = dry_run(tmp_path, text)
+    assert done.returncode != 0
+    assert named in done.stderr, done.stderr[-2000:]
+    assert "config error" in done.stderr
+    assert "Job stats" not in done.stdout + done.stderr  # stopped before building any job
+
+
+def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
+    done = dry_run(tmp_path, "{}\n", "--quiet", "rules")
+    assert done.returncode == 0, done.stderr[-2000:]
+    out = done.stdout + done.stderr
+    counts = {line.split()[0]: int(line.split()[1]) for line in out.splitlines()
+              if len(line.split()) == 2 and line.split()[1].isdigit()}
+    assert counts["analytic_mesh"] == 83  # sphere, torus and 81 ellipsoids (3 of them named)
+    assert counts["estimate_reference"] == 2 * 83
+    assert counts["estimate_distorted"] == 2 * counts["distort"]
+    # simplification of the sphere (1,740 facets) to 5% and 1%, and of the torus to 1%
+    assert "skipping simplification at 0.05 on sphere" in out
+    assert "skipping simplification at 0.01 on torus" in out
+    assert "skipping simplification at 0.01 on cigar" not in out
