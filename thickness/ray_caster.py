@@ -15,6 +15,9 @@ from .tolerances import MAX_RECASTS, RAY_EPSILON
 _MIN_RAYS_PER_THREAD = 8192
 #: Embree's "no limit" ray length, in the caster's unit-diagonal coordinates.
 _UNLIMITED = 1e30
+#: Below this cosine between a ray and the plane normal of the facet it hits, the distance
+#: to the plane is ill-conditioned and Embree's own distance is used.
+_GRAZING_COSINE = 1e-3
 
 
 def thread_count():
@@ -59,7 +62,13 @@ class RayCaster:
         if not self.diagonal > 0:
             raise ValueError("the mesh has a zero bounding box: all vertices coincide")
         self._scene = rtcore_scene.EmbreeScene()
-        TriangleMesh(self._scene, np.ascontiguousarray(self.local(V)[F], dtype=np.float32))
+        corners = self.local(V)[np.asarray(F)]
+        TriangleMesh(self._scene, np.ascontiguousarray(corners, dtype=np.float32))
+        # facet planes in float64: hit distances come from them, not from Embree's float32
+        normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+        norm = np.linalg.norm(normal, axis=1, keepdims=True)
+        self._plane_normal = np.divide(normal, norm, out=np.zeros_like(normal), where=norm > 0)
+        self._plane_offset = np.einsum("ij,ij->i", self._plane_normal, corners[:, 0])
         self.threads = threads or thread_count()
         self._pool = ThreadPoolExecutor(self.threads) if self.threads > 1 else None
         self.rays_cast = 0
@@ -235,8 +244,27 @@ class RayCaster:
         return [slice(bounds[i], bounds[i + 1]) for i in range(pieces)]
 
     def _intersect(self, origins, directions, limit):
-        result = self._run(origins, directions, limit, {"output": 1})
-        return result["tfar"].astype(np.float64), result["primID"].astype(np.int64)
+        """Facet hit by each ray (Embree) and its distance, from that facet's float64 plane.
+
+        Asking Embree for the facet alone is much cheaper than for its full hit record; the
+        distance along the ray to the plane of the facet hit is the hit distance. Grazing
+        hits, where that is ill-conditioned, ask Embree for its distance instead.
+        """
+        facet = self._run(origins, directions, limit, {"query": "INTERSECT"}).astype(np.int64)
+        hit = np.flatnonzero(facet >= 0)
+        length = np.full(len(facet), np.inf)
+        normal = self._plane_normal[facet[hit]]
+        along = np.einsum("ij,ij->i", directions[hit], normal)
+        towards = self._plane_offset[facet[hit]] - np.einsum("ij,ij->i", origins[hit], normal)
+        grazing = np.abs(along) < _GRAZING_COSINE
+        with np.errstate(divide="ignore", invalid="ignore"):
+            length[hit] = np.clip(towards / along, 0.0, limit[hit])
+        if grazing.any():
+            rows = hit[grazing]
+            length[rows] = self._run(
+                origins[rows], directions[rows], limit[rows], {"query": "DISTANCE"}
+            )
+        return length, facet
 
     def _occluded(self, origins, directions, limit):
         return self._run(origins, directions, limit, {"query": "OCCLUDED"}) >= 0
