@@ -109,6 +109,9 @@ def test_info_reports_the_counts():
     assert info["k"] == round(info["n"] * 72 / 1740)
     assert info["points"] == info["n"] + 1740 - info["no_hit_samples"]
     assert info["rays"] > 6 * info["points"] + 1740 * info["k"]
+    # every front candidate of the sphere is visible: k occlusion queries per facet
+    assert info["occlusion_rays"] == 1740 * info["k"]
+    assert info["rays"] - info["occlusion_rays"] >= 6 * (info["n"] + 1740)
     assert info["no_hit_samples"] == 0 and info["no_visible_queries"] == 0
     assert info["seconds"] > 0 and t.shape == (1740,)
 

@@ -1,8 +1,8 @@
 """``python -m thickness.bench``: how fast both estimators are, against bare Embree.
 
 For the paper's 1,740-facet sphere and a 19,800-facet ellipsoid, at Table 3 settings, it
-prints per method: n, k, rays cast, thread-seconds inside Embree, total seconds and
-Mrays/s; then the wall time bare Embree needs on the same threads for the same number of
+prints per method: n, k, rays cast, thread-seconds inside Embree, total seconds, the share
+of the wall time spent inside Embree, and Mrays/s; then the wall time bare Embree needs on the same threads for the same number of
 first-hit and occlusion rays of the same kind (pre-built float32 arrays, no Python work
 between calls), and the ratio of the two.
 """
@@ -78,17 +78,18 @@ def main(argv=None):
     }
     print(f"threads: {thread_count()}")
     header = (f"{'mesh':42} {'method':6} {'n':>7} {'k':>5} {'rays':>10} {'embree s':>9} "
-              f"{'total s':>8} {'Mrays/s':>8} {'bare s':>7} {'ratio':>6}")
+              f"{'total s':>8} {'in embree':>9} {'Mrays/s':>8} {'bare s':>7} {'ratio':>6}")
     print(header)
     for name, (V, F) in meshes.items():
         for method, estimator in (("t", robust), ("sdf", sdf)):
             _, info = estimator(V, F, seed=args.seed, return_info=True)
             occluded = info.get("occlusion_rays", 0)
             bare = bare_embree_seconds(V, F, info["rays"] - occluded, occluded, args.seed)
+            inside = info["seconds_casting"] / thread_count() / info["seconds"]
             print(
                 f"{name:42} {method:6} {info['n']:>7} {info['k'] or '-'!s:>5} "
                 f"{info['rays']:>10} {info['seconds_casting']:>9.2f} {info['seconds']:>8.2f} "
-                f"{info['rays'] / info['seconds'] / 1e6:>8.2f} {bare:>7.2f} "
+                f"{inside:>9.0%} {info['rays'] / info['seconds'] / 1e6:>8.2f} {bare:>7.2f} "
                 f"{info['seconds'] / bare:>6.2f}"
             )
 

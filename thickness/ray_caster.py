@@ -279,6 +279,6 @@ class RayCaster:
         )
         with self._lock:
             self.rays_cast += len(origins)
-            self.rays_occluded += len(origins) if "query" in options else 0
+            self.rays_occluded += len(origins) if options.get("query") == "OCCLUDED" else 0
             self.seconds_casting += time.perf_counter() - began
         return result
