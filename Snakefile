@@ -12,8 +12,6 @@ import os
 import sys
 from pathlib import Path
 
-import jsonschema
-import yaml
 from snakemake.utils import validate
 
 # Estimate jobs set their own ray-casting threads; keep BLAS from oversubscribing the cores.
@@ -23,21 +21,15 @@ for _variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 ROOT = Path(workflow.basedir)
 configfile: str(ROOT / "config" / "config.yaml")
 
+from analytic.workflow_config import alternatives, config_error
 
-def check_config(config, schema_path):
-    """Stop before any job, with one line naming the first wrong key or value."""
-    with open(schema_path) as handle:
-        schema = yaml.safe_load(handle)
-    error = jsonschema.exceptions.best_match(jsonschema.Draft202012Validator(schema).iter_errors(config))
-    if error is not None:
-        key = ".".join(str(p) for p in error.absolute_path) or "(top level)"
-        sys.exit(f"config error at key {key}: {error.message}")
-
-
-check_config(config, ROOT / "config" / "schema.yaml")
+# Stop before any job, with one line naming the first wrong key or value.
+_error = config_error(config, ROOT / "config" / "schema.yaml")
+if _error is not None:
+    sys.exit(_error)
 validate(config, str(ROOT / "config" / "schema.yaml"))  # fills in the defaults
 
-from analytic.mesh_catalog import mesh_catalog
+from analytic.mesh_catalog import grid_mirror_is_exact, mesh_catalog
 from analytic.source_hash import source_hash
 from distortions import names as _distortion_names
 from distortions.plan import POSE_SET, plan
@@ -51,22 +43,27 @@ for _skip in SKIPPED:
     print(f"skipping {_skip['distortion']} at {_skip['level']} on {_skip['mesh']}: "
           f"{_skip['reason']}", file=sys.stderr)
 
+# Mirrored ellipsoid-grid cells (mirror_of = their computed twin) have no mesh file and no
+# runs of their own: every job is for a COMPUTED mesh, the tables fill the mirrored rows.
+COMPUTED = [m for m, e in MESHES.items() if not e.get("mirror_of")]
+MIRRORED = {m: e["mirror_of"] for m, e in MESHES.items() if e.get("mirror_of")}
+_GRID = config.get("ellipsoid_grid") or {}
+if (_GRID.get("mirror", True) and _GRID.get("lambda") and _GRID.get("mu")
+        and not grid_mirror_is_exact(_GRID.get("resolution") or {})):
+    print("not mirroring the ellipsoid grid: its n_lon is not a multiple of 4, so a 90-degree "
+          "turn does not map the mesh of (lambda, mu) onto that of (mu, lambda); every cell is "
+          "computed", file=sys.stderr)
+
 METHODS = list(config["methods"])
 CODE = {stage: source_hash(ROOT / stage) for stage in
         ("analytic", "distortions", "thickness", "metrics", "reports")}
 
 
-def _alternatives(names):
-    """A regex matching exactly these names (and nothing when there is none)."""
-    import re
-    return "|".join(re.escape(n) for n in names) if names else "(?!x)x"
-
-
 wildcard_constraints:
-    mesh=_alternatives(MESHES),
-    method=_alternatives(METHODS),
+    mesh=alternatives(COMPUTED),
+    method=alternatives(METHODS),
     level=r"-?[0-9][0-9.]*",
-    distortion=_alternatives(list(_distortion_names()) + [POSE_SET]),
+    distortion=alternatives(list(_distortion_names()) + [POSE_SET]),
 
 
 include: "analytic/rules.smk"

@@ -18,7 +18,10 @@ def mesh_catalog(config, root):
     * ``analytic:`` name -> ``{shape, params, resolution}``;
     * ``ellipsoid_grid:`` the (lambda, mu, c) ellipsoids, named ``ellipsoid_{lambda}_{mu}``
       unless a mesh of ``analytic:`` is the very same mesh (same shape, parameters and
-      resolution): then the grid cell takes that name and the mesh is made once;
+      resolution): then the grid cell takes that name and the mesh is made once. With
+      ``ellipsoid_grid.mirror`` (default) the cells (lambda, mu) and (mu, lambda) share one
+      computation when that is exact (:func:`grid_mirror_is_exact`): see
+      :func:`_mirror_pairs` for which of the two is computed;
     * ``meshes:`` name -> file; ``pose_sets:`` name -> files with identical faces (the
       first is the reference, the others are its poses).
 
@@ -34,7 +37,9 @@ def mesh_catalog(config, root):
         Name -> dict with ``kind`` ("analytic", "file" or "pose_set") and ``facets`` (int,
         or None for a file that cannot be read now: its own job will fail and say why);
         analytic: ``shape``, ``params`` (the exact thickness's parameters), ``resolution``,
-        ``grid`` ((lambda, mu) or None); file: ``file``; pose_set: ``files``.
+        ``grid`` ((lambda, mu) or None), ``mirror_of`` (None, or for a mirrored grid cell
+        the name of its computed twin: the cell has no mesh file and no runs of its own,
+        its table rows carry the twin's values); file: ``file``; pose_set: ``files``.
 
     Raises
     ------
@@ -61,6 +66,9 @@ def mesh_catalog(config, root):
                 raise ValueError(f"config key analytic.{name}: the name is taken by the "
                                  "ellipsoid grid; rename it")
             catalog[name] = entry
+    if grid.get("mirror", True) and grid_mirror_is_exact(grid.get("resolution", {})):
+        for mirrored, twin in _mirror_pairs(catalog, pinned_meshes(config)).items():
+            catalog[mirrored]["mirror_of"] = twin
     for key in ("meshes", "pose_sets"):
         for name, files in (config.get(key) or {}).items():
             if name in catalog:
@@ -78,6 +86,71 @@ def mesh_catalog(config, root):
                                  "given": list(files), "digest": [_digest(p) for p in paths],
                                  "facets": _facets(paths[0])}
     return catalog
+
+
+def grid_mirror_is_exact(resolution):
+    """Whether a 90-degree turn about z maps the grid's UV ellipsoids onto each other.
+
+    :func:`analytic.ellipsoid` puts ``n_lon`` vertices on every latitude ring at azimuths
+    ``2 pi j / n_lon``; turning the (lambda, mu, c) mesh by 90 degrees about z gives the
+    (mu, lambda, c) mesh vertex for vertex and facet for facet exactly when a quarter turn
+    is a whole number of longitudes, i.e. when ``n_lon`` is a multiple of 4
+    (``tests/test_workflow_mirror.py`` builds both and finds the permutations).
+
+    Parameters
+    ----------
+    resolution : dict
+        ``ellipsoid_grid.resolution`` (``n_lon`` defaults to the builder's, 100).
+    """
+    n_lon = resolution.get("n_lon", inspect.signature(SHAPES["ellipsoid"]).parameters["n_lon"].default)
+    return int(n_lon) % 4 == 0
+
+
+def pinned_meshes(config):
+    """The meshes the config uses by name: never mirrored, they keep their own runs.
+
+    The named meshes of ``analytic:``, ``benchmark_meshes``, every distortion's ``meshes``
+    and every mesh of ``figures`` (their distortions, close-ups and panels need the mesh's
+    own file and runs).
+    """
+    pinned = set(config.get("analytic") or {}) | set(config.get("benchmark_meshes") or [])
+    for entry in (config.get("distortions") or {}).values():
+        pinned |= set(entry.get("meshes") or [])
+
+    def names(value):
+        if isinstance(value, str):
+            return {value}
+        if isinstance(value, dict):
+            return set().union(*map(names, value.values())) if value else set()
+        if isinstance(value, (list, tuple)):
+            return set().union(*map(names, value)) if value else set()
+        return set()
+
+    figures = dict(config.get("figures") or {})
+    figures.pop("remeshing", None)  # a distortion, not a mesh
+    return pinned | names(figures)
+
+
+def _mirror_pairs(catalog, pinned):
+    """Mirrored grid cell -> its computed twin, for every cell whose twin is in the grid.
+
+    Of the cells (lambda, mu) and (mu, lambda), lambda < mu, the one computed is the
+    pinned one (e.g. the plate (1.0, 0.2), a benchmark mesh, so that the twin (0.2, 1.0)
+    is mirrored from it), else (lambda, mu); when both are pinned both are computed. The
+    diagonal lambda = mu has no twin.
+    """
+    cells = {tuple(e["grid"]): name for name, e in catalog.items()
+             if e["kind"] == "analytic" and e.get("grid")}
+    pairs = {}
+    for (lam, mu), low in cells.items():
+        high = cells.get((mu, lam))
+        if not lam < mu or high is None:
+            continue
+        if low in pinned and high in pinned:
+            continue
+        computed, mirrored = (high, low) if high in pinned else (low, high)
+        pairs[mirrored] = computed
+    return pairs
 
 
 def _analytic(key, shape, params, resolution, grid):
@@ -103,7 +176,7 @@ def _analytic(key, shape, params, resolution, grid):
     except ValueError as error:
         raise ValueError(f"config key {key}: {error}") from None
     return {"kind": "analytic", "shape": shape, "params": params, "resolution": resolution,
-            "grid": grid, "facets": len(F)}
+            "grid": grid, "mirror_of": None, "facets": len(F)}
 
 
 def _same_mesh(a, b):

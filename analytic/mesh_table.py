@@ -7,7 +7,7 @@ from analytic.read_ply import read_ply
 from analytic.workflow_step import run_step
 
 COLUMNS = ["mesh", "kind", "shape", "a", "b", "c", "radius", "R", "r", "lambda", "mu",
-           "source", "facets", "vertices", "diagonal"]
+           "mirror_of", "source", "facets", "vertices", "diagonal"]
 
 
 def mesh_table(catalog, paths, out):
@@ -18,18 +18,28 @@ def mesh_table(catalog, paths, out):
     catalog : dict
         :func:`analytic.mesh_catalog.mesh_catalog`.
     paths : list of str
-        The reference PLY of each mesh of ``catalog``, in its order.
+        The reference PLY of each computed mesh of ``catalog`` (those without
+        ``mirror_of``), in its order. A mirrored ellipsoid-grid cell has no file: its row
+        names the twin in ``mirror_of`` and takes the twin's facets, vertices and diagonal
+        (the same mesh turned 90 degrees about z).
     out : str or Path
 
     Returns
     -------
     pandas.DataFrame
     """
-    rows = []
-    for (name, entry), path in zip(catalog.items(), paths):
+    computed = [name for name, entry in catalog.items() if not entry.get("mirror_of")]
+    if len(computed) != len(paths):
+        raise ValueError(f"{len(paths)} mesh files for {len(computed)} computed meshes")
+    sizes = {}
+    for name, path in zip(computed, paths):
         V, F = read_ply(path)
+        sizes[name] = {"facets": len(F), "vertices": len(V), "diagonal": bounding_box_diagonal(V)}
+    rows = []
+    for name, entry in catalog.items():
+        twin = entry.get("mirror_of") or ""
         row = {"mesh": name, "kind": entry["kind"], "shape": entry.get("shape", ""),
-               "facets": len(F), "vertices": len(V), "diagonal": bounding_box_diagonal(V)}
+               "mirror_of": twin, **sizes[twin or name]}
         row.update(entry.get("params", {}))
         if entry.get("grid"):
             row["lambda"], row["mu"] = entry["grid"]

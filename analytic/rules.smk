@@ -1,18 +1,8 @@
 # Stage 1: the reference meshes (analytic shapes with their exact thickness, mesh files).
+# A mirrored ellipsoid-grid cell has no mesh of its own: its row of meshes.csv describes
+# its computed twin's mesh (the same mesh turned 90 degrees about z).
 
-ANALYTIC = [m for m, e in MESHES.items() if e["kind"] == "analytic"]
-FROM_FILES = [m for m, e in MESHES.items() if e["kind"] != "analytic"]
-
-
-def mesh_spec(wildcards):
-    """The catalog entry of a mesh, with file paths relative to the working directory."""
-    spec = dict(MESHES[wildcards.mesh])
-    spec.pop("facets", None)
-    if "file" in spec:
-        spec["file"] = os.path.relpath(spec["file"])
-    if "files" in spec:
-        spec["files"] = [os.path.relpath(f) for f in spec["files"]]
-    return spec
+include: "common.smk"
 
 
 rule analytic_mesh:
@@ -20,7 +10,7 @@ rule analytic_mesh:
         mesh="results/meshes/{mesh}/reference.ply",
         truth="results/truth/{mesh}.npy",
     wildcard_constraints:
-        mesh=_alternatives(ANALYTIC),
+        mesh=alternatives(ANALYTIC),
     params:
         spec=mesh_spec,
         code=CODE["analytic"],
@@ -34,7 +24,7 @@ rule file_mesh:
     output:
         mesh="results/meshes/{mesh}/reference.ply",
     wildcard_constraints:
-        mesh=_alternatives(FROM_FILES),
+        mesh=alternatives(FROM_FILES),
     params:
         spec=mesh_spec,
         code=CODE["analytic"],
@@ -46,7 +36,7 @@ rule file_mesh:
 
 rule mesh_table:
     input:
-        meshes=expand("results/meshes/{mesh}/reference.ply", mesh=MESHES),
+        meshes=expand("results/meshes/{mesh}/reference.ply", mesh=COMPUTED),
     output:
         "results/tables/meshes.csv",
     params:

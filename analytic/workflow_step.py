@@ -10,6 +10,7 @@ so that the module is an ordinary importable module with one public function, an
 Snakemake job at the same time.
 """
 
+import contextlib
 import os
 import sys
 import time
@@ -38,26 +39,25 @@ def run_step(snakemake, main):
     log = snakemake.log[0] if len(snakemake.log) else None
     threads = str(max(1, int(getattr(snakemake, "threads", 1) or 1)))
     os.environ["THICKNESS_THREADS"] = threads
-    stream = open(log, "w", buffering=1) if log else None
-    saved = sys.stdout, sys.stderr
-    if stream is not None:
-        sys.stdout = sys.stderr = stream
-    began = time.perf_counter()
     code = 0
-    try:
-        main(snakemake)
-        print(f"done in {time.perf_counter() - began:.2f} s")
-    except EXPECTED as error:
-        message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
-        print(f"error: {message}")
-        code = 1
-    except BaseException:
-        traceback.print_exc()
-        code = 1
-    finally:
-        sys.stdout, sys.stderr = saved
-        if stream is not None:
-            stream.close()
+    with (
+        open(log, "w", buffering=1) if log else contextlib.nullcontext() as stream,
+        contextlib.redirect_stdout(stream or sys.stdout),
+        contextlib.redirect_stderr(stream or sys.stderr),
+    ):
+        began = time.perf_counter()
+        try:
+            main(snakemake)
+            print(f"done in {time.perf_counter() - began:.2f} s")
+        except EXPECTED as error:
+            message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+            print(f"error: {message}")
+            code = 1
+        # Any other error is a bug: its traceback goes to the job's log (where Snakemake
+        # points), its last line to the console, and the job fails with status 1.
+        except Exception:  # noqa: BLE001 - every bug must end in the log, not only expected ones
+            traceback.print_exc()
+            code = 1
     if code:
         if log:
             # Snakemake shows the log path; also say the one line on the console.

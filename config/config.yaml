@@ -14,11 +14,14 @@ analytic:
   general: {shape: ellipsoid, params: {a: 0.5, b: 0.8, c: 1.0}, resolution: {n_lon: 100, n_lat: 100}}
 
 # 81 ellipsoids (lambda, mu, 1); cigar, plate and general are three of them, made once.
+# mirror: (lambda, mu, 1) and (mu, lambda, 1) are the same mesh turned 90 degrees about z
+# (n_lon = 100 is a multiple of 4), so 45 cells are computed and 36 take their twin's values.
 ellipsoid_grid:
   lambda: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
   mu: [0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
   c: 1.0
   resolution: {n_lon: 100, n_lat: 100}
+  mirror: true
 
 meshes: {}
 pose_sets: {}

@@ -77,6 +77,18 @@ properties:
       mu: {type: array, items: {type: number, exclusiveMinimum: 0}, default: [], description: Semi-axes along y.}
       c: {type: number, exclusiveMinimum: 0, default: 1.0, description: Semi-axis along z.}
       resolution: {$ref: "#/definitions/resolution"}
+      mirror:
+        type: boolean
+        default: true
+        description: >
+          Compute one of each pair of cells (lambda, mu) and (mu, lambda) and give the other
+          its twin's values (its rows in accuracy.csv, instability.csv and meshes.csv name the
+          twin in the mirror_of column; Figure 8 marks it). The two are the same mesh turned
+          90 degrees about z, facet for facet, when resolution.n_lon is a multiple of 4, and
+          both estimators are invariant under rigid motions up to their seeded randomness; with
+          any other n_lon, or false, every cell is computed. The computed one is (lambda, mu)
+          with lambda < mu, unless the other is a mesh the config names (analytic, benchmark,
+          distortion or figure meshes, e.g. the plate): named meshes are always computed.
   meshes:
     type: object
     description: Real meshes, name -> file (absolute, or relative to the repository root, e.g. ../shared/meshes/fish.obj).

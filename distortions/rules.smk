@@ -2,18 +2,7 @@
 # level). The distortions and their levels come from the config and the registry in
 # distortions/__init__.py: adding a distortion edits no rule.
 
-import distortions as _distortions
-
-DISTORTED_MESHES = [f"results/meshes/{m}/{d}/{l}.ply" for m, d, l in DISTORTED]
-
-
-def pose_file(wildcards):
-    """The file of pose number ``level`` of a pose set (relative to the working directory)."""
-    return os.path.relpath(MESHES[wildcards.mesh]["files"][int(wildcards.level)])
-
-
-def pose_digest(wildcards):
-    return MESHES[wildcards.mesh]["digest"][int(wildcards.level)]
+include: "common.smk"
 
 
 rule distort:
@@ -22,7 +11,7 @@ rule distort:
     output:
         mesh="results/meshes/{mesh}/{distortion}/{level}.ply",
     wildcard_constraints:
-        distortion=_alternatives(_distortions.names()),
+        distortion=alternatives(_distortions.names()),
     params:
         seed=config["distortion_seed"],
         code=CODE["distortions"],
@@ -36,7 +25,7 @@ rule pose_set_mesh:
     input:
         mesh="results/meshes/{mesh}/reference.ply",
     output:
-        mesh="results/meshes/{mesh}/" + POSE_SET + "/{level}.ply",
+        mesh=f"results/meshes/{{mesh}}/{POSE_SET}/{{level}}.ply",
     wildcard_constraints:
         level=r"[1-9][0-9]*",
     params:
@@ -45,7 +34,7 @@ rule pose_set_mesh:
         digest=pose_digest,
         code=CODE["distortions"],
     log:
-        "results/logs/distort/{mesh}/" + POSE_SET + "/{level}.log",
+        f"results/logs/distort/{{mesh}}/{POSE_SET}/{{level}}.log",
     script:
         "distorted_mesh.py"
 

@@ -6,7 +6,7 @@ from analytic.workflow_step import run_step
 from metrics import accuracy
 from metrics._table import load_runs, write_table
 
-COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets"]
+COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets", "mirror_of"]
 
 
 def accuracy_table(rows, out):
@@ -15,7 +15,10 @@ def accuracy_table(rows, out):
     Parameters
     ----------
     rows : list of dict
-        ``mesh, method, runs`` (path of the (q, nf) runs), ``truth`` (path of g(f)).
+        ``mesh, method, runs`` (path of the (q, nf) runs), ``truth`` (path of g(f)), and
+        optionally ``mirror_of``: for a mirrored ellipsoid-grid cell the name of its twin,
+        whose runs and truth the row reads (the same mesh turned 90 degrees about z: the
+        global accuracy, a mean over facets, is the twin's); empty otherwise.
     out : str or Path
 
     Returns
@@ -27,7 +30,8 @@ def accuracy_table(rows, out):
         metric = accuracy(load_runs(row["runs"]), np.load(row["truth"]))
         table.append({"mesh": row["mesh"], "distortion": "none", "level": np.nan,
                       "method": row["method"], "value": metric.global_value,
-                      "left_out": metric.left_out, "facets": metric.facets})
+                      "left_out": metric.left_out, "facets": metric.facets,
+                      "mirror_of": row.get("mirror_of") or ""})
     return write_table(table, COLUMNS, out)
 
 

@@ -4,7 +4,8 @@ from analytic.workflow_step import run_step
 from metrics import instability
 from metrics._table import level_value, load_runs, write_table
 
-COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets", "q"]
+COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets", "q",
+           "mirror_of"]
 
 
 def instability_table(rows, out):
@@ -14,7 +15,8 @@ def instability_table(rows, out):
     ----------
     rows : list of dict
         ``mesh, distortion`` ("none" for the reference), ``level`` (string, "" for the
-        reference), ``method, runs``.
+        reference), ``method, runs``, and optionally ``mirror_of``: for a mirrored
+        ellipsoid-grid cell the name of its twin, whose runs the row reads; empty otherwise.
     out : str or Path
 
     Returns
@@ -28,7 +30,8 @@ def instability_table(rows, out):
         table.append({"mesh": row["mesh"], "distortion": row["distortion"],
                       "level": level_value(row["level"]), "method": row["method"],
                       "value": metric.global_value, "left_out": metric.left_out,
-                      "facets": metric.facets, "q": runs.shape[0]})
+                      "facets": metric.facets, "q": runs.shape[0],
+                      "mirror_of": row.get("mirror_of") or ""})
     return write_table(table, COLUMNS, out)
 
 

@@ -46,7 +46,8 @@ def summary_table(accuracy, instability, robustness, scaling, typical, grid, rem
         ``{"sphere": {"sdf": runs path, "t": ...}, "torus": {...}}`` for the typical values
         (median of the per-facet means); missing keys give empty cells.
     grid : dict
-        Mesh name -> (lambda, mu) of the ellipsoid grid.
+        Mesh name -> (lambda, mu) of the ellipsoid grid. Its mirrored cells (``mirror_of``
+        set in ``accuracy.csv``) count with their twin's values, as in Figure 8.
     remeshing : str
         The distortion behind the paper's remeshing numbers (quad_remeshing: the paper's
         route through a quad mesh).
@@ -93,8 +94,12 @@ def summary_table(accuracy, instability, robustness, scaling, typical, grid, rem
     lam = on_grid["mesh"].map(lambda m: grid[m][0])
     mu = on_grid["mesh"].map(lambda m: grid[m][1])
     cells = len(set(grid))
-    add("grid_mean", f"ellipsoid grid ({cells} meshes): mean global accuracy", _percent(on_grid),
-        notes=_wins(on_grid))
+    mirrored = 0
+    if "mirror_of" in on_grid:
+        mirrored = on_grid.loc[on_grid["mirror_of"].fillna("") != "", "mesh"].nunique()
+    mirrored = f", {mirrored} of them mirrored" if mirrored else ""
+    add("grid_mean", f"ellipsoid grid ({cells} meshes{mirrored}): mean global accuracy",
+        _percent(on_grid), notes=_wins(on_grid))
     diagonal = on_grid[np.isclose(lam, mu)]
     add("grid_diagonal", "ellipsoid grid, cigar diagonal lambda = mu: mean global accuracy",
         _percent(diagonal), notes=_wins(diagonal))

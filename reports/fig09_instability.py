@@ -23,7 +23,8 @@ def fig09_instability(table, mesh, runs, png, pdf):
     Parameters
     ----------
     table : str or Path
-        ``instability.csv``.
+        ``instability.csv``. Its mirrored ellipsoid-grid cells (``mirror_of`` set) carry
+        their twin's values: panel (a) counts them, each on its twin's point.
     mesh : str
         The mesh of panel (b).
     runs : dict
@@ -33,9 +34,13 @@ def fig09_instability(table, mesh, runs, png, pdf):
     data = pd.read_csv(table)
     data = data[data["distortion"] == "none"]
     pivot = data.pivot_table(index="mesh", columns="method", values="value") * 100
+    mirrored = 0
+    if "mirror_of" in data:
+        mirrored = data.loc[data["mirror_of"].fillna("") != "", "mesh"].nunique()
     figure, (a, b) = plt.subplots(1, 2, figsize=(12, 5.2))
     a.scatter(pivot["t"], pivot["sdf"], s=18, color=METHOD_COLOR["t"], alpha=0.8,
-              label=f"{len(pivot)} reference meshes")
+              label=f"{len(pivot)} reference meshes" + (
+                  f" ({mirrored} mirrored grid cells: on their twin's point)" if mirrored else ""))
     if mesh in pivot.index:
         a.scatter(pivot.loc[mesh, "t"], pivot.loc[mesh, "sdf"], s=60, facecolor="none",
                   edgecolor="k", label=f"{mesh} (panel b)")

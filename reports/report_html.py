@@ -53,11 +53,11 @@ def report_html(figures, tables, config, names, out, configfiles=()):
     t = {name: pd.read_csv(path) for name, path in tables.items()}
     captions = _captions(t, names)
     parts = [_HEAD, "<h1>thickness-bench: robust thickness estimation, reproduced</h1>",
-             "<p class='lead'>Every figure and table of the evaluation (Section 5) of "
-             "<i>Robust thickness estimation</i>, recomputed by <code>snakemake</code> on "
-             "this machine, next to what the paper reported. Our meshes are not the paper's "
-             "(analytic shapes and public meshes): compare the shape of the results, not the "
-             "digits.</p>", _run_facts(t, config), "<nav>" + " &middot; ".join(
+             ("<p class='lead'>Every figure and table of the evaluation (Section 5) of "
+              "<i>Robust thickness estimation</i>, recomputed by <code>snakemake</code> on "
+              "this machine, next to what the paper reported. Our meshes are not the paper's "
+              "(analytic shapes and public meshes): compare the shape of the results, not the "
+              "digits.</p>"), _run_facts(t, config), "<nav>" + " &middot; ".join(
                  f"<a href='#{n}'>{html.escape(TITLES.get(n, n).split(' - ')[0])}</a>"
                  for n in figures) + "</nav>",
              "<h2 id='summary'>Summary: the paper's numbers beside ours</h2>", _summary(t)]
@@ -172,6 +172,13 @@ def _mean(frame, method, column="value"):
     return float(values.mean()) if len(values) else np.nan
 
 
+def _mirrored(frame):
+    """How many meshes of ``frame`` are mirrored ellipsoid-grid cells (``mirror_of`` set)."""
+    if "mirror_of" not in frame:
+        return 0
+    return int(frame.loc[frame["mirror_of"].fillna("") != "", "mesh"].nunique())
+
+
 def _captions(t, names):
     acc, ins, rob = t.get("accuracy"), t.get("instability"), t.get("robustness")
     sca, meshes = t.get("scaling"), t.get("meshes")
@@ -208,6 +215,7 @@ def _captions(t, names):
             pivot = on.pivot_table(index="mesh", columns="method", values="value")
             diag = on[np.isclose(on["lambda"], on["mu"])]
             wins = int((pivot.get("t") < pivot.get("sdf")).sum()) if {"t", "sdf"} <= set(pivot) else 0
+            mirrored = _mirrored(on)
             c["fig08_ellipsoids"] = (
                 "Paper: t is closer to the mathematical thickness on average and near the sphere, "
                 "&delta;<sub>SDF</sub> is better on the cigar diagonal &lambda; = &mu;, and both "
@@ -215,16 +223,29 @@ def _captions(t, names):
                 f"Measured over {len(pivot)} ellipsoids: mean global accuracy "
                 f"{_pct(_mean(on, 't'))} for t and {_pct(_mean(on, 'sdf'))} for "
                 f"&delta;<sub>SDF</sub>; t is the more accurate on {wins} of {len(pivot)}; on "
-                f"the diagonal {_pct(_mean(diag, 't'))} against {_pct(_mean(diag, 'sdf'))}.")
+                f"the diagonal {_pct(_mean(diag, 't'))} against {_pct(_mean(diag, 'sdf'))}."
+                + (f" Mirrored, not computed: {mirrored} of the {len(pivot)} cells (hatched; "
+                   "their rows name the twin in the <code>mirror_of</code> column of "
+                   "<code>accuracy.csv</code>). The ellipsoid (&lambda;, &mu;, 1) is the mesh of "
+                   "its twin (&mu;, &lambda;, 1) turned 90&deg; about z, facet for facet (the "
+                   "grid's n_lon is a multiple of 4), and both estimators are invariant under "
+                   "rigid motions up to their seeded randomness, so the cell shows its twin's "
+                   "values. The twin computed is the one with &lambda; &lt; &mu;, or the named "
+                   "mesh when one of the pair is one (the plate); "
+                   "<code>ellipsoid_grid.mirror: false</code> computes every cell."
+                   if mirrored else ""))
     if ins is not None:
         ref = ins[ins["distortion"] == "none"]
         pivot = ref.pivot_table(index="mesh", columns="method", values="value")
         above = int((pivot.get("sdf") > pivot.get("t")).sum()) if {"t", "sdf"} <= set(pivot) else 0
+        mirrored = _mirrored(ref)
+        mirrored = (f" (mirrored ellipsoid-grid cells among them: {mirrored}, each with its "
+                    "twin's values; see Figure 8)" if mirrored else "")
         c["fig09_instability"] = (
             "Paper: over 392 meshes the global instability averages 3.4% for "
             "&delta;<sub>SDF</sub> and 0.58% for t, t below 3% everywhere; per facet (Armadillo) "
             "t is mostly below &delta;<sub>SDF</sub> (points above the diagonal). "
-            f"Measured over our {len(pivot)} reference meshes: mean "
+            f"Measured over our {len(pivot)} reference meshes{mirrored}: mean "
             f"{_pct(_mean(ref, 'sdf'))} for &delta;<sub>SDF</sub> and {_pct(_mean(ref, 't'))} for "
             f"t; &delta;<sub>SDF</sub> is the less stable on {above} of {len(pivot)} meshes. "
             f"Panel (b) shows {html.escape(str(names.get('instability_mesh')))}.")

@@ -45,10 +45,27 @@ def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
     out = done.stdout + done.stderr
     counts = {line.split()[0]: int(line.split()[1]) for line in out.splitlines()
               if len(line.split()) == 2 and line.split()[1].isdigit()}
-    assert counts["analytic_mesh"] == 83  # sphere, torus and 81 ellipsoids (3 of them named)
-    assert counts["estimate_reference"] == 2 * 83
+    # sphere, torus and 45 of the 81 ellipsoids (3 of them named): the other 36 are mirrored
+    assert counts["analytic_mesh"] == 2 + 45
+    assert counts["estimate_reference"] == 2 * (2 + 45)
     assert counts["estimate_distorted"] == 2 * counts["distort"]
     # simplification of the sphere (1,740 facets) to 5% and 1%, and of the torus to 1%
     assert "skipping simplification at 0.05 on sphere" in out
     assert "skipping simplification at 0.01 on torus" in out
     assert "skipping simplification at 0.01 on cigar" not in out
+
+
+@pytest.mark.parametrize("grid, meshes, note", [
+    ("{mirror: false}", 2 + 81, False),  # every cell computed
+    # a quarter turn is 7.5 longitudes: no mirror, and the named ellipsoids (n_lon 100) are
+    # no longer grid cells
+    ("{resolution: {n_lon: 30, n_lat: 30}}", 2 + 3 + 81, True),
+])
+def test_the_whole_grid_is_computed_when_mirroring_is_off_or_inexact(tmp_path, grid, meshes,
+                                                                      note):
+    done = dry_run(tmp_path, f"ellipsoid_grid: {grid}\n", "--quiet", "rules")
+    assert done.returncode == 0, done.stderr[-2000:]
+    assert ("not mirroring the ellipsoid grid" in done.stderr) == note
+    counts = {line.split()[0]: int(line.split()[1]) for line in done.stdout.splitlines()
+              if len(line.split()) == 2 and line.split()[1].isdigit()}
+    assert counts["estimate_reference"] == 2 * meshes

@@ -1,22 +1,9 @@
 # Stage 3: the seeded runs. One job = the q runs (seeds 0..q-1) of one method on one mesh,
 # in one process, written as a (q, nf) array and an info JSON. The reference runs of a mesh
-# are computed once and shared by its accuracy, its instability and all its benchmarks.
+# are computed once and shared by its accuracy, its instability and all its benchmarks
+# (and by the rows of the ellipsoid-grid cell mirrored from it, if any).
 
-REFERENCE_RUNS = expand("results/runs/{mesh}/reference/{method}.npy", mesh=MESHES, method=METHODS)
-DISTORTED_RUNS = [f"results/runs/{m}/{d}/{l}/{method}.npy"
-                  for m, d, l in DISTORTED for method in METHODS]
-
-
-def estimator_parameters(wildcards):
-    """The config's Table 3 settings of the job's method."""
-    return dict(config[wildcards.method])
-
-
-def held_ratio_input(wildcards):
-    """t on a distorted mesh reads k/n from the reference's t info (Section 5.3)."""
-    if wildcards.method != "t":
-        return {}
-    return {"reference_info": f"results/runs/{wildcards.mesh}/reference/t.json"}
+include: "common.smk"
 
 
 rule estimate_reference:

@@ -22,21 +22,22 @@ instead of 0.8 for t fails 32 cells (accuracy, instability and robustness of t),
 the perturbed run passes every cell.
 """
 
+import pandas as pd
 import pytest
 
 from .smoke import global_figures, run_smoke_tables
 
 #: Relative tolerances per column, from the perturbation study in the module docstring.
 TOLERANCES = {
-    "accuracy_t": dict(rtol=2e-4, atol=1e-9),
-    "accuracy_sdf": dict(rtol=2.5e-2, atol=1e-9),
-    "instability_t": dict(rtol=1e-3, atol=1e-9),
-    "instability_sdf": dict(rtol=1e-1, atol=1e-9),
-    "robustness_t": dict(rtol=1e-2, atol=1e-7),
-    "robustness_sdf": dict(rtol=3e-2, atol=1e-7),
+    "accuracy_t": {"rtol": 2e-4, "atol": 1e-9},
+    "accuracy_sdf": {"rtol": 2.5e-2, "atol": 1e-9},
+    "instability_t": {"rtol": 1e-3, "atol": 1e-9},
+    "instability_sdf": {"rtol": 1e-1, "atol": 1e-9},
+    "robustness_t": {"rtol": 1e-2, "atol": 1e-7},
+    "robustness_sdf": {"rtol": 3e-2, "atol": 1e-7},
     # |alpha~ - alpha| / alpha is zero up to rounding: compare in absolute terms.
-    "scaling_t": dict(rtol=0.0, atol=1e-6),
-    "scaling_sdf": dict(rtol=0.0, atol=1e-6),
+    "scaling_t": {"rtol": 0.0, "atol": 1e-6},
+    "scaling_sdf": {"rtol": 0.0, "atol": 1e-6},
 }
 
 
@@ -49,3 +50,15 @@ def test_smoke_global_figures(smoke_tables, dataframe_regression):
     frame = global_figures(smoke_tables)
     assert len(frame) > 20, "the smoke profile lost its experiments"
     dataframe_regression.check(frame, basename="smoke_global_figures", tolerances=TOLERANCES)
+
+
+def test_smoke_mirrored_grid_cells_carry_their_twins_values(smoke_tables):
+    """The smoke grid mirrors ellipsoid (0.2, 1) from the plate (1, 0.2): same rows, same values."""
+    for name in ("accuracy", "instability"):
+        table = pd.read_csv(smoke_tables / f"{name}.csv")
+        mirrored = table[table["mirror_of"].notna()]
+        assert set(mirrored["mesh"]) == {"ellipsoid_0.2_1"}, name
+        for _, row in mirrored.iterrows():
+            twin = table[(table["mesh"] == row["mirror_of"]) & (table["method"] == row["method"])
+                         & (table["distortion"] == row["distortion"])]
+            assert len(twin) == 1 and twin["value"].iloc[0] == row["value"]

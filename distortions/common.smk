@@ -1,0 +1,15 @@
+# Stage 2 planning: the distorted meshes and the files of the pose sets.
+# (Functions and lists only; the rules are in rules.smk.)
+
+import distortions as _distortions
+
+DISTORTED_MESHES = [f"results/meshes/{m}/{d}/{l}.ply" for m, d, l in DISTORTED]
+
+
+def pose_file(wildcards):
+    """The file of pose number ``level`` of a pose set (relative to the working directory)."""
+    return os.path.relpath(MESHES[wildcards.mesh]["files"][int(wildcards.level)])
+
+
+def pose_digest(wildcards):
+    return MESHES[wildcards.mesh]["digest"][int(wildcards.level)]

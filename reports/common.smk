@@ -1,0 +1,111 @@
+# Stage 5 planning: what each figure shows and the files it reads.
+# (Functions and lists only; the rules are in rules.smk.)
+
+FIG = config["figures"]
+_NAMED = [m for m, e in MESHES.items() if e["kind"] != "analytic" or not e.get("grid")
+          or m in config["analytic"]]
+GALLERY = FIG.get("gallery") or _NAMED
+for _key, _value in [("figures.sphere", FIG["sphere"]), ("figures.torus", FIG["torus"]),
+                     ("figures.instability_mesh", FIG["instability_mesh"]),
+                     ("figures.closeup_mesh", FIG["closeup_mesh"])] + [
+        ("figures.gallery", m) for m in GALLERY] + [
+        (f"figures.closeup.{d}", m) for d, m in FIG["closeup"].items()]:
+    if _value not in MESHES:
+        sys.exit(f"config error: config key {_key}: unknown mesh {_value!r}")
+
+
+def _figure(name):
+    return {"png": f"results/figures/{name}.png", "pdf": f"results/figures/{name}.pdf"}
+
+
+def _reference_runs(mesh):
+    return {method: f"results/runs/{mesh}/reference/{method}.npy" for method in METHODS}
+
+
+def _pair(mesh, distortion, level, method):
+    return {"reference": f"results/runs/{mesh}/reference/{method}.npy",
+            "distorted": f"results/runs/{mesh}/{distortion}/{level}/{method}.npy",
+            "mapping": f"results/mappings/{mesh}/{distortion}/{level}.npy"
+            if _needs_mapping(distortion) else None}
+
+
+def _files(structure):
+    """Every results/ path inside a params structure (the inputs of a figure job)."""
+    if isinstance(structure, dict):
+        return [p for v in structure.values() for p in _files(v)]
+    if isinstance(structure, (list, tuple)):
+        return [p for v in structure for p in _files(v)]
+    return [structure] if isinstance(structure, str) and structure.startswith("results/") \
+        and not structure.startswith("results/colored/") else []
+
+
+def _levels(mesh, distortion):
+    return [l for m, d, l in DISTORTED if m == mesh and d == distortion]
+
+
+def _closeup(distortion):
+    mesh = FIG["closeup"].get(distortion, FIG["closeup_mesh"])
+    levels = _levels(mesh, distortion)
+    if not levels:  # the close-up mesh is not benchmarked: take the first one that is
+        mesh = next((m for m, d, _ in DISTORTED if d == distortion), mesh)
+        levels = _levels(mesh, distortion)
+    return {"mesh": mesh, "reference_ply": f"results/meshes/{mesh}/reference.ply",
+            "levels": [{"level": l, "ply": f"results/meshes/{mesh}/{distortion}/{l}.ply",
+                        **_pair(mesh, distortion, l, "t")} for l in levels]}
+
+
+GALLERY_PARAMS = [{"mesh": m, "ply": f"results/meshes/{m}/reference.ply",
+                   "runs": f"results/runs/{m}/reference/t.npy",
+                   "colored": f"results/colored/gallery/{m}_t.ply"} for m in GALLERY]
+FIG07_PANELS = [
+    {"title": f"(a) unit sphere ({FIG['sphere']}, {MESHES[FIG['sphere']]['facets']:,} facets)",
+     "truth": f"results/truth/{FIG['sphere']}.npy", "runs": _reference_runs(FIG["sphere"])},
+    {"title": f"(b) torus ({FIG['torus']}, {MESHES[FIG['torus']]['facets']:,} facets)",
+     "truth": f"results/truth/{FIG['torus']}.npy", "runs": _reference_runs(FIG["torus"])},
+]
+POSES = [{"mesh": m, "distortion": d, "level": l,
+          "runs": {method: _pair(m, d, l, method) for method in METHODS}}
+         for m, d, l in DISTORTED if d in ("pose", POSE_SET)]
+DISTORTION_FIGURES = {
+    "fig12_noise": ("noise", "Figure 12: robustness of t to uniform geometric noise along the normals"),
+    "fig13_smoothing": ("smoothing", "Figure 13: robustness of t to Taubin smoothing"),
+    "fig14_soup": ("soup", "Figure 14: robustness of t to triangle soup (disconnected, shrunk facets)"),
+    "fig15_simplification": ("simplification", "Figure 15: robustness of t to quadric-edge-collapse simplification"),
+}
+DISTORTION_FIGURES = {k: v for k, v in DISTORTION_FIGURES.items() if _levels(_closeup(v[0])["mesh"], v[0])}
+_REMESH = [d for d in ("remeshing", "quad_remeshing") if any(x == d for _, x, _ in DISTORTED)]
+_REMESH_MESH = FIG["closeup"].get("remeshing", FIG["closeup_mesh"])
+REMESH_CASES = [{"distortion": d, "level": l,
+                 "runs": {method: _pair(_REMESH_MESH, d, l, method) for method in METHODS}}
+                for d in _REMESH for l in _levels(_REMESH_MESH, d)]
+_SHOWN = next((c for c in REMESH_CASES if c["distortion"] == FIG["remeshing"]),
+              REMESH_CASES[0] if REMESH_CASES else None)
+
+FIGURE_NAMES = (["fig06_gallery", "fig07_sphere_torus"]
+                + (["fig08_ellipsoids"] if GRID else []) + ["fig09_instability"]
+                + (["fig11_pose"] if POSES else []) + list(DISTORTION_FIGURES)
+                + (["fig16_remeshing"] if _SHOWN else []) + ["fig_runtime"])
+FIGURES = [p for name in FIGURE_NAMES for p in _figure(name).values()]
+COLORED = ([g["colored"] for g in GALLERY_PARAMS]
+           + [f"results/colored/{name}.ply" for name in DISTORTION_FIGURES]
+           + (["results/colored/fig16_remeshing.ply"] if _SHOWN else []))
+
+
+def _report(name, category):
+    return report(f"results/figures/{name}.png", caption=f"captions/{name}.rst", category=category)
+
+
+def distortion_figure_input(wildcards):
+    return _files(_closeup(DISTORTION_FIGURES[wildcards.figure][0]))
+
+
+def distortion_figure_closeup(wildcards):
+    return _closeup(DISTORTION_FIGURES[wildcards.figure][0])
+
+
+def distortion_figure_title(wildcards):
+    return DISTORTION_FIGURES[wildcards.figure][1]
+
+
+def distortion_figure_name(wildcards):
+    return DISTORTION_FIGURES[wildcards.figure][0]
