@@ -9,15 +9,12 @@ import numpy as np
 from embreex import rtcore_scene
 from embreex.mesh_construction import TriangleMesh
 
-from .tolerances import MAX_RECASTS, RAY_EPSILON
+from .tolerances import GRAZING_COSINE, MAX_RECASTS, RAY_EPSILON
 
 #: Below this many rays a batch is not worth splitting between threads.
 _MIN_RAYS_PER_THREAD = 8192
 #: Embree's "no limit" ray length, in the caster's unit-diagonal coordinates.
 _UNLIMITED = 1e30
-#: Below this cosine between a ray and the plane normal of the facet it hits, the distance
-#: to the plane is ill-conditioned and Embree's own distance is used.
-_GRAZING_COSINE = 1e-3
 
 
 def thread_count():
@@ -256,7 +253,7 @@ class RayCaster:
         normal = self._plane_normal[facet[hit]]
         along = np.einsum("ij,ij->i", directions[hit], normal)
         towards = self._plane_offset[facet[hit]] - np.einsum("ij,ij->i", origins[hit], normal)
-        grazing = np.abs(along) < _GRAZING_COSINE
+        grazing = np.abs(along) < GRAZING_COSINE
         with np.errstate(divide="ignore", invalid="ignore"):
             length[hit] = np.clip(towards / along, 0.0, limit[hit])
         if grazing.any():

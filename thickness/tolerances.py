@@ -9,3 +9,7 @@ DEGENERATE_AREA = 1e-14
 #: How many times a ray that hit its own facet (a float32 rounding artefact) is cast again
 #: from just past that hit before the hit is accepted as a miss of the rest of the surface.
 MAX_RECASTS = 4
+
+#: Below this cosine between a ray and the plane normal of the facet it hits, the distance
+#: to that plane is ill-conditioned, and Embree's own (float32) hit distance is used instead.
+GRAZING_COSINE = 1e-3
