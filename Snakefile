@@ -8,6 +8,7 @@
 # with each stage's rules beside its code (analytic/, distortions/, thickness/, metrics/,
 # reports/). Outputs go to results/ (git-ignored).
 
+import datetime
 import os
 import sys
 from pathlib import Path
@@ -64,6 +65,16 @@ wildcard_constraints:
     method=alternatives(METHODS),
     level=r"-?[0-9][0-9.]*",
     distortion=alternatives(list(_distortion_names()) + [POSE_SET]),
+
+
+# The report states the wall time of the invocation that wrote it; a dry run or a lint run
+# never gets here, so it cannot move this clock.
+INVOCATION_STARTED = "results/.invocation_started"
+
+
+onstart:
+    Path(INVOCATION_STARTED).parent.mkdir(parents=True, exist_ok=True)
+    Path(INVOCATION_STARTED).write_text(datetime.datetime.now().isoformat())
 
 
 include: "analytic/rules.smk"

@@ -31,7 +31,7 @@ TITLES = {
 }
 
 
-def report_html(figures, tables, config, names, out, configfiles=()):
+def report_html(figures, tables, config, names, out, configfiles=(), invocation_started=None):
     """Write the report: summary table, every figure with its caption, config, versions.
 
     Captions say what the paper found (SPEC section 9) and what we measured, with our
@@ -49,6 +49,9 @@ def report_html(figures, tables, config, names, out, configfiles=()):
         ``sphere, torus, remeshing, instability_mesh`` from the config's ``figures``.
     out : str or Path
     configfiles : sequence of str
+    invocation_started : str or Path, optional
+        File holding the ISO start time of the Snakemake invocation writing the report
+        (the workflow's ``onstart`` writes it); the page states the wall time since then.
     """
     t = {name: pd.read_csv(path) for name, path in tables.items()}
     captions = _captions(t, names)
@@ -57,7 +60,7 @@ def report_html(figures, tables, config, names, out, configfiles=()):
               "<i>Robust thickness estimation</i>, recomputed by <code>snakemake</code> on "
               "this machine, next to what the paper reported. Our meshes are not the paper's "
               "(analytic shapes and public meshes): compare the shape of the results, not the "
-              "digits.</p>"), _run_facts(t, config), "<nav>" + " &middot; ".join(
+              "digits.</p>"), _run_facts(t, config, invocation_started), "<nav>" + " &middot; ".join(
                  f"<a href='#{n}'>{html.escape(TITLES.get(n, n).split(' - ')[0])}</a>"
                  for n in figures) + "</nav>",
              "<h2 id='summary'>Summary: the paper's numbers beside ours</h2>", _summary(t)]
@@ -87,12 +90,12 @@ def _plain(value):
     return value
 
 
-def _run_facts(t, config):
+def _run_facts(t, config, invocation_started):
     runtime = t.get("runtime")
     facts = []
-    wall = _wall_time()
+    wall = _wall_time(invocation_started)
     if wall is not None:
-        facts.append(f"wall time of the run that wrote this page: <b>{wall}</b>")
+        facts.append(f"wall time of the snakemake invocation that wrote this page: <b>{wall}</b>")
     if runtime is not None and len(runtime):
         facts.append(f"{len(runtime)} estimate jobs, {runtime['job_seconds'].sum() / 60:.1f} "
                      "min of job time in all")
@@ -106,15 +109,13 @@ def _run_facts(t, config):
     return "<ul class='facts'>" + "".join(f"<li>{f}</li>" for f in facts) + "</ul>"
 
 
-def _wall_time():
-    """Elapsed time since the start of the newest Snakemake invocation (its log's name)."""
-    logs = sorted(Path(".snakemake/log").glob("*.snakemake.log"))
-    if not logs:
+def _wall_time(invocation_started):
+    """Elapsed time since the ISO timestamp in the file ``invocation_started``, if any."""
+    if invocation_started is None:
         return None
     try:
-        began = datetime.datetime.strptime(logs[-1].name.split(".snakemake")[0],
-                                           "%Y-%m-%dT%H%M%S.%f")
-    except ValueError:
+        began = datetime.datetime.fromisoformat(Path(invocation_started).read_text().strip())
+    except (OSError, ValueError):
         return None
     seconds = (datetime.datetime.now() - began).total_seconds()
     return f"{int(seconds // 60)} min {seconds % 60:.0f} s (since {began:%H:%M:%S})"
@@ -335,7 +336,8 @@ def _main(snakemake):
     tables = {Path(p).stem: p for p in snakemake.input.tables}
     figures = dict(zip(snakemake.params.figures, snakemake.input.figures))
     report_html(figures, tables, snakemake.params.config, snakemake.params.names,
-                snakemake.output[0], snakemake.params.configfiles)
+                snakemake.output[0], snakemake.params.configfiles,
+                snakemake.params.invocation_started)
 
 
 if "snakemake" in globals():

@@ -149,6 +149,7 @@ rule report_html:
         figures=FIGURE_NAMES,
         config=config,
         configfiles=[str(p) for p in workflow.configfiles],
+        invocation_started=INVOCATION_STARTED,
         names={"sphere": FIG["sphere"], "torus": FIG["torus"], "remeshing": FIG["remeshing"],
                "instability_mesh": FIG["instability_mesh"]},
         code=CODE["reports"],

@@ -2,6 +2,8 @@
 
 import numpy as np
 
+from thickness.tolerances import RAY_EPSILON
+
 
 def robust_distance_sequential(caster, D, Q, N, facets, k, d_max):
     """Algorithm 3 of the paper, literally: one query, one candidate, one ray at a time."""
@@ -62,3 +64,28 @@ def bilateral_pass_sequential(values, F):
             denominator += weight
         smoothed[f] = numerator / denominator
     return smoothed
+
+
+def segments_clear_by_recasting(caster, origins, offsets, ignore):
+    """Visibility of segments with every occlusion checked by a first-hit ray.
+
+    The occlusion query is the one :meth:`RayCaster.segments_clear_local` casts; each
+    occluded segment is cast again with :meth:`RayCaster.first_hit_local`, which skips the
+    origin's own facet, and is clear when that finds nothing.
+    """
+    offsets32 = np.asarray(offsets, dtype=np.float32)
+    length = np.sqrt(np.einsum("ij,ij->i", offsets32, offsets32))
+    directions = offsets32 / length[:, None]
+    start = np.asarray(origins, dtype=np.float32) + np.float32(RAY_EPSILON) * directions
+    occluded = caster._occluded(start, directions, length - np.float32(2.0 * RAY_EPSILON))
+    clear = np.ones(len(origins), dtype=bool)
+    suspects = np.flatnonzero(occluded)
+    _, facet = caster.first_hit_local(
+        np.asarray(origins, dtype=np.float64)[suspects],
+        directions[suspects].astype(np.float64),
+        np.asarray(ignore)[suspects],
+        length[suspects] - RAY_EPSILON,
+        False,
+    )
+    clear[suspects] = facet < 0
+    return clear

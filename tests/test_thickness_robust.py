@@ -90,6 +90,18 @@ def test_scale_and_translation_equivariance(method):
     assert abs(np.mean(moved / reference) - 1.0) <= 1e-4
 
 
+@pytest.mark.parametrize("method", [thickness.robust, thickness.sdf])
+@pytest.mark.parametrize("alpha", [1e-3, 0.1, 1e3])
+def test_scaling_a_symmetric_mesh_scales_every_facet(method, alpha):
+    # Facets of this cigar sit at 45 degrees of longitude, where |n_x| = |n_y| to rounding:
+    # the random rays' frames must not depend on which of the two a scaling rounds up.
+    V, F = analytic.ellipsoid(0.2, 0.2, 1.0, n_lon=20, n_lat=16)
+    kwargs = {"n_tilde": 2e4} if method is thickness.robust else {}
+    reference = method(V, F, seed=3, **kwargs)
+    scaled = method(V * alpha, F, seed=3, **kwargs)
+    np.testing.assert_allclose(scaled, alpha * reference, rtol=1e-9)
+
+
 def test_rotation_changes_values_only_within_the_instability():
     V, F = analytic.torus(2.0, 0.5, 24, 16)
     rotation = trimesh.transformations.rotation_matrix(0.7, [1.0, 2.0, 3.0])[:3, :3]

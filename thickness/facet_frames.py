@@ -34,11 +34,29 @@ def facet_frames(V, F, diagonal):
     return centroids, inward, 0.5 * double_area, degenerate
 
 
+#: Helper axes of the tangent frames: two orthogonal directions of no symmetry of their own.
+#: A frame switches from the first to the second where a normal comes within about 26
+#: degrees of the first; symmetric meshes have normals exactly on coordinate planes and
+#: diagonals, where a rule such as "least aligned coordinate axis" would switch, so that a
+#: rounding-level change (a scaling) could swap two facets' frames and their random rays.
+def _generic_axes():
+    first = np.array([0.5469, -0.2812, 0.7884])
+    first /= np.linalg.norm(first)
+    second = np.cross(first, [0.3, 0.9, 0.1])
+    return np.array([first, second / np.linalg.norm(second)])
+
+
+_HELPER_AXES = _generic_axes()
+#: Above this |n . first helper| the second helper is used.
+_HELPER_SWITCH = 0.9
+
+
 def tangent_frames(normals):
     """Two unit tangents ``(x, y)`` completing each unit normal into an orthonormal frame.
 
-    The helper axis is the coordinate axis least aligned with the normal, so the frame is a
-    deterministic, well-conditioned function of the normal.
+    ``x`` is the normalised ``n x h`` for a fixed helper axis ``h`` (a second one near the
+    first), so the frame is a deterministic, well-conditioned function of the normal, and
+    equal normals give equal frames at every scale and position of the mesh.
 
     Parameters
     ----------
@@ -49,8 +67,9 @@ def tangent_frames(normals):
     -------
     x, y : (n, 3) float64
     """
-    helper = np.zeros_like(normals)
-    helper[np.arange(len(normals)), np.argmin(np.abs(normals), axis=1)] = 1.0
+    normals = np.asarray(normals, dtype=np.float64)
+    near_first = np.abs(normals @ _HELPER_AXES[0]) > _HELPER_SWITCH
+    helper = _HELPER_AXES[near_first.astype(np.int64)]
     x = np.cross(normals, helper)
     x /= np.linalg.norm(x, axis=1, keepdims=True)
     return x, np.cross(normals, x)

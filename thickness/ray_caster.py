@@ -9,12 +9,15 @@ import numpy as np
 from embreex import rtcore_scene
 from embreex.mesh_construction import TriangleMesh
 
-from .tolerances import GRAZING_COSINE, MAX_RECASTS, RAY_EPSILON
+from .tolerances import GRAZING_COSINE, MAX_RECASTS, OWN_PLANE_CLEARANCE, RAY_EPSILON
 
 #: Below this many rays a batch is not worth splitting between threads.
 _MIN_RAYS_PER_THREAD = 8192
 #: Embree's "no limit" ray length, in the caster's unit-diagonal coordinates.
 _UNLIMITED = 1e30
+#: A generous bound on Embree's float32 error in a signed distance to a facet's plane, per
+#: unit of the facet's longest edge: 32 units in the last place.
+_FLOAT32_ERROR = 32 * 2.0**-24
 
 
 def thread_count():
@@ -66,6 +69,20 @@ class RayCaster:
         norm = np.linalg.norm(normal, axis=1, keepdims=True)
         self._plane_normal = np.divide(normal, norm, out=np.zeros_like(normal), where=norm > 0)
         self._plane_offset = np.einsum("ij,ij->i", self._plane_normal, corners[:, 0])
+        # The planes of the float32 triangles Embree holds, with a corner of each, in float32:
+        # enough to tell a ray start's height above its own facet to a few 1e-9 of b.
+        corners32 = corners.astype(np.float32)
+        edges = corners32.astype(np.float64) - np.roll(corners32, 1, axis=1)
+        normal32 = np.cross(edges[:, 1], edges[:, 2])
+        norm32 = np.linalg.norm(normal32, axis=1, keepdims=True)
+        self._facet_normal32 = np.divide(
+            normal32, norm32, out=np.zeros_like(normal32), where=norm32 > 0
+        ).astype(np.float32)
+        self._facet_corner32 = np.ascontiguousarray(corners32[:, 0])
+        self._own_plane_clearance = np.maximum(
+            OWN_PLANE_CLEARANCE * RAY_EPSILON, _FLOAT32_ERROR * np.linalg.norm(edges, axis=2).max(axis=1)
+        ).astype(np.float32)
+        self._own_plane_clearance[norm32[:, 0] == 0] = np.inf
         self.threads = threads or thread_count()
         self._pool = ThreadPoolExecutor(self.threads) if self.threads > 1 else None
         self.rays_cast = 0
@@ -210,15 +227,26 @@ class RayCaster:
         occluded = self._occluded(start, directions, length[rows] - np.float32(2.0 * RAY_EPSILON))
         rows = np.arange(count)[rows]
         suspects = rows[occluded]
-        if len(suspects):
+        start, directions = start[occluded], directions[occluded]
+        # Only a start within rounding of its own facet's plane, or heading towards it, can
+        # be occluded by that facet; every other occlusion is another facet's, and final.
+        own = ignore[suspects]
+        normal = self._facet_normal32[own]
+        height = np.einsum("ij,ij->i", start - self._facet_corner32[own], normal)
+        rising = np.einsum("ij,ij->i", directions, normal) * np.sign(height)
+        clear_of_own = (np.abs(height) > self._own_plane_clearance[own]) & (rising > GRAZING_COSINE)
+        clear_of_own &= own >= 0
+        clear[suspects] = False
+        recast = ~clear_of_own
+        if recast.any():
             _, facet = self.first_hit_local(
-                np.asarray(origins, dtype=np.float64)[suspects],
-                directions[occluded].astype(np.float64),
-                ignore[suspects],
-                length[suspects] - RAY_EPSILON,
+                np.asarray(origins, dtype=np.float64)[suspects[recast]],
+                directions[recast].astype(np.float64),
+                own[recast],
+                length[suspects[recast]] - RAY_EPSILON,
                 False,
             )
-            clear[suspects] = facet < 0
+            clear[suspects[recast]] = facet < 0
         return clear
 
     def split(self, rays, rays_per_item=1):

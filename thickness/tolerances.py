@@ -13,3 +13,9 @@ MAX_RECASTS = 4
 #: Below this cosine between a ray and the plane normal of the facet it hits, the distance
 #: to that plane is ill-conditioned, and Embree's own (float32) hit distance is used instead.
 GRAZING_COSINE = 1e-3
+
+#: An occlusion query whose float32 start lies farther than ``OWN_PLANE_CLEARANCE * RAY_EPSILON``
+#: from the plane of its origin's own facet (and heads away from it) cannot have hit that
+#: facet, so it is not cast again to skip it. A quarter of the offset at which rays start:
+#: rounding moves a start by at most about a twentieth of it in local coordinates.
+OWN_PLANE_CLEARANCE = 0.25

@@ -1,0 +1,53 @@
+"""The ray caster: occlusion of segments, and when it is worth casting again, on rough meshes."""
+
+import numpy as np
+from sequential_reference import segments_clear_by_recasting
+
+import analytic
+from distortions import noise
+from thickness.facet_frames import facet_frames
+from thickness.ray_caster import RayCaster
+
+
+def _rough_torus_segments(count, seed, lifts=(0.0, 1e-4, 1e-2, 0.3, 1.0)):
+    """Segments from random facet centroids of a noisy torus, many nearly in their facet.
+
+    A segment's direction is a random tangent of its facet plus ``lift`` times the inward
+    normal, ``lift`` drawn from ``lifts``.
+    """
+    V, F = analytic.torus(2.0, 0.5, 40, 24)
+    V, F = noise.apply(V, F, 0.01, np.random.default_rng(1))
+    caster = RayCaster(V, F, threads=1)
+    centroids, inward, _, _ = facet_frames(V, F, caster.diagonal)
+    rng = np.random.default_rng(seed)
+    facets = rng.integers(0, len(F), count)
+    tangent = np.cross(inward[facets], rng.normal(size=(count, 3)))
+    tangent /= np.linalg.norm(tangent, axis=1, keepdims=True)
+    lift = rng.choice(lifts, size=count)[:, None]
+    directions = tangent + lift * inward[facets]
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    offsets = directions * rng.uniform(1e-5, 0.3, count)[:, None]
+    return caster, caster.local(centroids[facets]), offsets, facets
+
+
+def test_skipping_recasts_changes_no_segment():
+    # Only occlusions that could be the origin's own facet are cast again; every other one
+    # must come out as if it had been cast again too. Grazing segments are the hard cases.
+    caster, origins, offsets, facets = _rough_torus_segments(40_000, seed=7)
+    clear = caster.segments_clear_local(origins, offsets, facets)
+    np.testing.assert_array_equal(
+        clear, segments_clear_by_recasting(caster, origins, offsets, facets)
+    )
+    assert 0.2 < clear.mean() < 0.9  # both outcomes are well represented
+
+
+def test_only_starts_near_their_own_facet_plane_are_cast_again():
+    # a lift of 0.5 starts a ray RAY_EPSILON / sqrt(5) from its facet's plane: clear of it
+    caster, origins, offsets, facets = _rough_torus_segments(20_000, seed=8, lifts=(0.5,))
+    clear = caster.segments_clear_local(origins, offsets, facets)
+    assert np.count_nonzero(~clear) > 5000
+    assert caster.rays_cast == caster.rays_occluded == len(origins)
+    # a lift of 1e-3 starts it within rounding of the plane: every occlusion is cast again
+    caster, origins, offsets, facets = _rough_torus_segments(20_000, seed=8, lifts=(1e-3,))
+    clear = caster.segments_clear_local(origins, offsets, facets)
+    assert caster.rays_cast - caster.rays_occluded >= np.count_nonzero(~clear) > 5000
