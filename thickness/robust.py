@@ -101,7 +101,8 @@ def robust(
         query_points, query_facets, default_queries = _queries(queries, centroids, degenerate, len(F))
 
         n = round(float(n_tilde * areas[~degenerate].sum() / b**2))
-        sample_facets = rng.choice(len(F), size=n, p=areas / areas.sum())
+        # in facet order, so that consecutive rays start close together and share BVH nodes
+        sample_facets = np.sort(rng.choice(len(F), size=n, p=areas / areas.sum()))
         u, v = rng.random((2, n))
         outside = u + v > 1.0
         u[outside], v[outside] = 1.0 - u[outside], 1.0 - v[outside]
