@@ -29,3 +29,14 @@ def load_runs(path):
     if runs.ndim != 2:
         raise ValueError(f"{path}: expected a (q, nf) array, got shape {runs.shape}")
     return runs
+
+
+def key_columns(row):
+    """The ``mesh, distortion, level, method`` columns of the table row of a workflow row."""
+    return {"mesh": row["mesh"], "distortion": row["distortion"],
+            "level": level_value(row["level"]), "method": row["method"]}
+
+
+def metric_columns(metric):
+    """The ``value, left_out, facets`` columns of a :class:`metrics.result.Metric`."""
+    return {"value": metric.global_value, "left_out": metric.left_out, "facets": metric.facets}

@@ -4,7 +4,7 @@ import numpy as np
 
 from analytic.workflow_step import run_step
 from metrics import accuracy
-from metrics._table import load_runs, write_table
+from metrics._table import key_columns, load_runs, metric_columns, write_table
 
 COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets", "mirror_of"]
 
@@ -28,10 +28,8 @@ def accuracy_table(rows, out):
     table = []
     for row in rows:
         metric = accuracy(load_runs(row["runs"]), np.load(row["truth"]))
-        table.append({"mesh": row["mesh"], "distortion": "none", "level": np.nan,
-                      "method": row["method"], "value": metric.global_value,
-                      "left_out": metric.left_out, "facets": metric.facets,
-                      "mirror_of": row.get("mirror_of") or ""})
+        table.append({**key_columns({**row, "distortion": "none", "level": ""}),
+                      **metric_columns(metric), "mirror_of": row.get("mirror_of") or ""})
     return write_table(table, COLUMNS, out)
 
 

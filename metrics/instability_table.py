@@ -2,7 +2,7 @@
 
 from analytic.workflow_step import run_step
 from metrics import instability
-from metrics._table import level_value, load_runs, write_table
+from metrics._table import key_columns, load_runs, metric_columns, write_table
 
 COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets", "q",
            "mirror_of"]
@@ -27,10 +27,7 @@ def instability_table(rows, out):
     for row in rows:
         runs = load_runs(row["runs"])
         metric = instability(runs)
-        table.append({"mesh": row["mesh"], "distortion": row["distortion"],
-                      "level": level_value(row["level"]), "method": row["method"],
-                      "value": metric.global_value, "left_out": metric.left_out,
-                      "facets": metric.facets, "q": runs.shape[0],
+        table.append({**key_columns(row), **metric_columns(metric), "q": runs.shape[0],
                       "mirror_of": row.get("mirror_of") or ""})
     return write_table(table, COLUMNS, out)
 

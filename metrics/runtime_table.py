@@ -6,7 +6,7 @@ import numpy as np
 import pandas as pd
 
 from analytic.workflow_step import run_step
-from metrics._table import level_value, write_table
+from metrics._table import key_columns, write_table
 
 COLUMNS = ["mesh", "distortion", "level", "method", "facets", "q", "n", "seconds_per_run",
            "job_seconds", "max_rss_mb"]
@@ -33,9 +33,7 @@ def runtime_table(rows, out):
         with open(row["info"]) as handle:
             info = json.load(handle)
         bench = pd.read_csv(row["benchmark"], sep="\t")
-        table.append({"mesh": row["mesh"], "distortion": row["distortion"],
-                      "level": level_value(row["level"]), "method": row["method"],
-                      "facets": info["facets"], "q": info["q"], "n": info["n"],
+        table.append({**key_columns(row), "facets": info["facets"], "q": info["q"], "n": info["n"],
                       "seconds_per_run": float(np.mean(info["seconds"])),
                       "job_seconds": float(bench["s"].iloc[-1]),
                       "max_rss_mb": float(pd.to_numeric(bench["max_rss"], errors="coerce").iloc[-1])})
