@@ -188,8 +188,10 @@ class RayCaster:
         """Whether each open segment ``(o, o + offset)`` meets the surface nowhere.
 
         Hits of the facet ``ignore[i]`` and hits within ``RAY_EPSILON * b`` of either end
-        do not count. A cheap occlusion query settles most segments; only the occluded ones
-        are cast again as first-hit rays, to skip the origin's own facet.
+        do not count. A cheap occlusion query settles most segments. An occluded one is
+        cast again as a first-hit ray, to skip the origin's own facet, only when its float32
+        start lies within ``OWN_PLANE_CLEARANCE`` of that facet's plane or heads towards it;
+        anywhere else Embree cannot have hit the own facet.
 
         Parameters
         ----------
