@@ -16,7 +16,7 @@ _MIN_RAYS_PER_THREAD = 8192
 #: Embree's "no limit" ray length, in the caster's unit-diagonal coordinates.
 _UNLIMITED = 1e30
 #: A generous bound on Embree's float32 error in a signed distance to a facet's plane, per
-#: unit of the facet's longest edge: 32 units in the last place.
+#: unit of the facet's longest edge: 32 units of float32 rounding (2**-24).
 _FLOAT32_ERROR = 32 * 2.0**-24
 
 
