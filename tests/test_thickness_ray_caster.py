@@ -51,3 +51,14 @@ def test_only_starts_near_their_own_facet_plane_are_cast_again():
     caster, origins, offsets, facets = _rough_torus_segments(20_000, seed=8, lifts=(1e-3,))
     clear = caster.segments_clear_local(origins, offsets, facets)
     assert caster.rays_cast - caster.rays_occluded >= np.count_nonzero(~clear) > 5000
+
+
+def test_without_an_own_facet_every_occlusion_is_final():
+    # no facet is skipped, so no occlusion is worth casting again; long segments leave the tube
+    caster, origins, offsets, _ = _rough_torus_segments(5_000, seed=9, lifts=(1.0,))
+    clear = caster.segments_clear_local(origins, offsets * 3.0, None)
+    assert np.count_nonzero(~clear) > 1000
+    assert caster.rays_cast == caster.rays_occluded == len(origins)
+    np.testing.assert_array_equal(
+        clear, segments_clear_by_recasting(caster, origins, offsets * 3.0, np.full(len(origins), -1))
+    )

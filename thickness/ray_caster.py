@@ -231,15 +231,15 @@ class RayCaster:
         suspects = rows[occluded]
         start, directions = start[occluded], directions[occluded]
         # Only a start within rounding of its own facet's plane, or heading towards it, can
-        # be occluded by that facet; every other occlusion is another facet's, and final.
+        # be occluded by that facet; every other occlusion (and any without an own facet)
+        # is another facet's, and final.
         own = ignore[suspects]
         normal = self._facet_normal32[own]
         height = np.einsum("ij,ij->i", start - self._facet_corner32[own], normal)
         rising = np.einsum("ij,ij->i", directions, normal) * np.sign(height)
         clear_of_own = (np.abs(height) > self._own_plane_clearance[own]) & (rising > GRAZING_COSINE)
-        clear_of_own &= own >= 0
         clear[suspects] = False
-        recast = ~clear_of_own
+        recast = (own >= 0) & ~clear_of_own
         if recast.any():
             _, facet = self.first_hit_local(
                 np.asarray(origins, dtype=np.float64)[suspects[recast]],
