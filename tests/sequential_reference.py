@@ -6,8 +6,12 @@ from thickness.tolerances import RAY_EPSILON
 
 
 def robust_distance_sequential(caster, D, Q, N, facets, k, d_max):
-    """Algorithm 3 of the paper, literally: one query, one candidate, one ray at a time."""
+    """Algorithm 3 of the paper, literally: one query, one candidate, one ray at a time.
+
+    ``D``, ``Q`` and ``d_max`` are in the mesh's units; the walk runs in local coordinates.
+    """
     D_local, Q_local = caster.local(D), caster.local(Q)
+    d_max = d_max / caster.diagonal
     t, visible = [], []
     for q, n, facet in zip(Q_local, N, facets):
         offsets = D_local - q

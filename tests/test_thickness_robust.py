@@ -1,11 +1,14 @@
 """t on analytic shapes, against delta_SDF, and its invariances."""
 
+import importlib
+
 import numpy as np
 import pytest
 import trimesh
 
 import analytic
 import thickness
+from generated_shapes import l_bracket
 
 SEEDS = range(4)
 
@@ -100,6 +103,44 @@ def test_scaling_a_symmetric_mesh_scales_every_facet(method, alpha):
     reference = method(V, F, seed=3, **kwargs)
     scaled = method(V * alpha, F, seed=3, **kwargs)
     np.testing.assert_allclose(scaled, alpha * reference, rtol=1e-9)
+
+
+def _non_convex(name, shared_meshes_folder):
+    if name == "l_bracket":  # a CAD part in millimetres: b = 469
+        return l_bracket(size=300.0, max_edge=50.0)
+    if not shared_meshes_folder.is_dir():
+        pytest.skip(f"../shared/meshes not found: no folder {shared_meshes_folder}")
+    return analytic.load_mesh(shared_meshes_folder / name)
+
+
+@pytest.mark.parametrize("alpha", [1e-3, 1e3])
+@pytest.mark.parametrize("name", ["l_bracket", "u.off", "wingnut.obj"])
+def test_scaling_a_non_convex_mesh_scales_every_facet(name, alpha):
+    # On a non-convex mesh hidden half-diameter points end the search at d_max = 0.2 b: a
+    # cut-off in the wrong unit (0.2 b^2, or 0.2 at any scale) moves with the scale and
+    # changes the facets whose search it ends.
+    from conftest import SHARED_MESHES
+
+    V, F = _non_convex(name, SHARED_MESHES)
+    reference = thickness.robust(V, F, seed=1, n_tilde=2e4)
+    scaled = thickness.robust(V * alpha, F, seed=1, n_tilde=2e4)
+    np.testing.assert_allclose(scaled, alpha * reference, rtol=1e-9)
+
+
+def test_robust_passes_d_max_as_a_length_in_the_mesh_units(monkeypatch):
+    V, F = l_bracket(size=300.0, max_edge=100.0)
+    b = analytic.bounding_box_diagonal(V)
+    seen = {}
+    robust_module = importlib.import_module("thickness.robust")  # the package exports the function
+    real = robust_module.robust_distance
+
+    def spy(caster, D, Q, N, facets, k, d_max, progress=None):
+        seen["d_max"] = d_max
+        return real(caster, D, Q, N, facets, k, d_max, progress)
+
+    monkeypatch.setattr(robust_module, "robust_distance", spy)
+    thickness.robust(V, F, n_tilde=2e3, d_max=0.15, seed=0)
+    assert seen["d_max"] == pytest.approx(0.15 * b, rel=1e-12)
 
 
 def test_rotation_changes_values_only_within_the_instability():

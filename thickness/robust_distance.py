@@ -33,7 +33,8 @@ def robust_distance(caster, D, Q, N, facets, k, d_max, progress=None):
     k : int
         Visible points to average, ``1 <= k``.
     d_max : float
-        Search bound as a fraction of the bounding-box diagonal.
+        Search bound, a length in the mesh's units like ``D`` and ``Q`` (``thickness.robust``
+        passes ``0.2 b``); the scan compares it in the caster's local coordinates.
     progress : callable, optional
         Called with the number of queries finished, as chunks finish.
 
@@ -50,6 +51,7 @@ def robust_distance(caster, D, Q, N, facets, k, d_max, progress=None):
     if nd == 0 or nq == 0:
         return t, visible
     D, Q = caster.local(D), caster.local(Q)
+    d_max_local = float(d_max) / caster.diagonal
     N = np.asarray(N, dtype=np.float64)
     facets = np.asarray(facets)
     tree = cKDTree(D)
@@ -57,7 +59,7 @@ def robust_distance(caster, D, Q, N, facets, k, d_max, progress=None):
     chunks = [np.arange(first, min(nq, first + rows)) for first in range(0, nq, rows)]
 
     def scan(chunk):
-        result = _scan(caster, tree, D, Q[chunk], N[chunk], facets[chunk], k, d_max)
+        result = _scan(caster, tree, D, Q[chunk], N[chunk], facets[chunk], k, d_max_local)
         if progress is not None:
             progress(len(chunk))
         return result
@@ -70,7 +72,7 @@ def robust_distance(caster, D, Q, N, facets, k, d_max, progress=None):
 
 
 def _scan(caster, tree, D, Q, N, facets, k, d_max):
-    """Algorithm 3 for one chunk of queries, in the caster's local coordinates."""
+    """Algorithm 3 for one chunk of queries, in the caster's local coordinates (``d_max`` too)."""
     nq, nd = len(Q), len(D)
     sums = np.zeros(nq)
     counts = np.zeros(nq, dtype=np.int64)
