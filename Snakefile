@@ -22,7 +22,7 @@ for _variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 ROOT = Path(workflow.basedir)
 configfile: str(ROOT / "config" / "config.yaml")
 
-from analytic.workflow_config import alternatives, config_error
+from analytic.workflow_config import alternatives, config_error, method_catalog
 
 # Stop before any job, with one line naming the first wrong key or value.
 _error = config_error(config, ROOT / "config" / "schema.yaml")
@@ -33,13 +33,16 @@ validate(config, str(ROOT / "config" / "schema.yaml"))  # fills in the defaults
 from analytic.mesh_catalog import grid_mirror_is_exact, mesh_catalog
 from analytic.source_hash import source_hash
 from distortions import names as _distortion_names
-from distortions.plan import POSE_SET, plan
+from distortions.plan import POSE_SET, ablation_plan, plan
 
 try:
     MESHES = mesh_catalog(config, ROOT)
     DISTORTED, SKIPPED = plan(config, MESHES)
+    METHOD_CATALOG = method_catalog(config, ROOT / "config" / "schema.yaml")
+    ABLATION_DISTORTED, _ablation_skipped = ablation_plan(config, MESHES)
 except ValueError as error:
     sys.exit(f"config error: {error}")
+SKIPPED += [s for s in _ablation_skipped if s not in SKIPPED]
 for _skip in SKIPPED:
     print(f"skipping {_skip['distortion']} at {_skip['level']} on {_skip['mesh']}: "
           f"{_skip['reason']}", file=sys.stderr)
@@ -55,14 +58,18 @@ if (_GRID.get("mirror", True) and _GRID.get("lambda") and _GRID.get("mu")
           "turn does not map the mesh of (lambda, mu) onto that of (mu, lambda); every cell is "
           "computed", file=sys.stderr)
 
+# METHODS run in every experiment; ABLATION_VARIANTS only in the ablation (with the base
+# methods beside them); ESTIMATED is every method some job runs.
 METHODS = list(config["methods"])
+ABLATION_VARIANTS = list(config["ablation"]["variants"])
+ESTIMATED = list(dict.fromkeys(METHODS + ABLATION_VARIANTS))
 CODE = {stage: source_hash(ROOT / stage) for stage in
         ("analytic", "distortions", "thickness", "metrics", "reports")}
 
 
 wildcard_constraints:
     mesh=alternatives(COMPUTED),
-    method=alternatives(METHODS),
+    method=alternatives(ESTIMATED),
     level=r"-?[0-9][0-9.]*",
     distortion=alternatives(list(_distortion_names()) + [POSE_SET]),
 

@@ -39,7 +39,9 @@ def mesh_catalog(config, root):
         analytic: ``shape``, ``params`` (the exact thickness's parameters), ``resolution``,
         ``grid`` ((lambda, mu) or None), ``mirror_of`` (None, or for a mirrored grid cell
         the name of its computed twin: the cell has no mesh file and no runs of its own,
-        its table rows carry the twin's values); file: ``file``; pose_set: ``files``.
+        its table rows carry the twin's values); file: ``file``; pose_set: ``files``;
+        every entry: ``family`` ("analytic", or the ``mesh_families`` entry naming a real
+        mesh, else "real").
 
     Raises
     ------
@@ -85,6 +87,14 @@ def mesh_catalog(config, root):
                 catalog[name] = {"kind": "pose_set", "files": [str(p) for p in paths],
                                  "given": list(files), "digest": [_digest(p) for p in paths],
                                  "facets": _facets(paths[0])}
+    for family, members in (config.get("mesh_families") or {}).items():
+        for name in members:
+            if name not in catalog or catalog[name]["kind"] == "analytic":
+                raise ValueError(f"config key mesh_families.{family}: {name!r} is not a real "
+                                 f"mesh of meshes or pose_sets")
+            catalog[name]["family"] = family
+    for entry in catalog.values():
+        entry.setdefault("family", "analytic" if entry["kind"] == "analytic" else "real")
     return catalog
 
 

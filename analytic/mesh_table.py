@@ -6,7 +6,7 @@ from analytic import atomic_output, bounding_box_diagonal
 from analytic.read_ply import read_ply
 from analytic.workflow_step import run_step
 
-COLUMNS = ["mesh", "kind", "shape", "a", "b", "c", "radius", "R", "r", "lambda", "mu",
+COLUMNS = ["mesh", "kind", "family", "shape", "a", "b", "c", "radius", "R", "r", "lambda", "mu",
            "mirror_of", "source", "facets", "vertices", "diagonal"]
 
 
@@ -38,7 +38,8 @@ def mesh_table(catalog, paths, out):
     rows = []
     for name, entry in catalog.items():
         twin = entry.get("mirror_of") or ""
-        row = {"mesh": name, "kind": entry["kind"], "shape": entry.get("shape", ""),
+        row = {"mesh": name, "kind": entry["kind"], "family": entry["family"],
+               "shape": entry.get("shape", ""),
                "mirror_of": twin, **sizes[twin or name]}
         row.update(entry.get("params", {}))
         if entry.get("grid"):

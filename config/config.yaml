@@ -5,6 +5,22 @@ methods: [sdf, t]
 sdf: {rays: 30, cone_angle: 60.0, smoothing_iterations: 3}
 t: {n_tilde: 100000, m: 72, rays: 5, cone_angle: 25.0, step: 2.0, tau: 0.8, iterations: 10, d_max: 0.2}
 estimate_threads: 1
+# Distorted runs use seeds q..2q-1, independent of the reference's 0..q-1 (the paper's R
+# contains each estimator's instability); "shared" reuses 0..q-1 (see README).
+robustness_seeds: independent
+
+# Estimator variants: a base method with parameters overridden. List one in methods to run it
+# everywhere, or in ablation.variants to run it in the ablation experiment only.
+variants:
+  t_vertex_normals: {base: t, parameters: {normals: vertex}, label: "t, vertex normals"}
+  t_no_queries: {base: t, parameters: {queries_in_cloud: false}, label: "t, queries not in the cloud"}
+
+# The ablation (fig_ablation, ablation.csv): R of each variant against noise and
+# simplification beside delta_SDF, t and their floors on the benchmark meshes, and the
+# accuracy of each on the sphere, the torus and the ellipsoid grid's diagonal.
+ablation:
+  variants: [t_vertex_normals, t_no_queries]
+  distortions: {noise: [0.001, 0.01], simplification: [0.25, 0.05]}
 
 analytic:
   sphere:  {shape: sphere,    params: {radius: 1.0},            resolution: {n_lon: 30, n_lat: 30}}

@@ -10,7 +10,12 @@ meshes:
   wingnut: ../shared/meshes/wingnut.obj
 pose_sets:
   lion: [../shared/meshes/lion_pose0.obj, ../shared/meshes/lion_pose1.obj, ../shared/meshes/lion_pose2.obj]
+mesh_families:
+  mechanical: [u, wingnut]
+  organic: [fish, armadillo, lion]
 benchmark_meshes: [sphere, torus, cigar, plate, general, u, fish, armadillo, wingnut]
+ablation:
+  meshes: [cigar, general, u, fish, armadillo]
 figures:
   instability_mesh: armadillo
   closeup_mesh: armadillo

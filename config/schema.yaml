@@ -16,14 +16,58 @@ properties:
     type: integer
     minimum: 2
     default: 4
-    description: Seeded runs per (mesh, distortion, level, method); run i uses seed i (SPEC 1, 7).
+    description: Seeded runs per (mesh, distortion, level, method); reference run i uses seed i (SPEC 1, 7), distorted runs see robustness_seeds.
   methods:
     type: array
-    items: {enum: [sdf, t]}
+    items: {type: string}
     minItems: 1
     uniqueItems: true
     default: [sdf, t]
-    description: Estimators to run; "sdf" is delta_SDF, "t" the robust thickness.
+    description: Estimators to run in every experiment; "sdf" is delta_SDF, "t" the robust thickness, any other name a variant of variants.
+  variants:
+    type: object
+    description: >
+      Named estimator variants: a base method with some of its parameters overridden. A
+      variant runs wherever its name is listed (methods, ablation.variants) exactly as a
+      method does, and figures give it a colour and a label of its own.
+    default: {}
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$", not: {enum: [sdf, t, floor, reference, none]}}
+    additionalProperties:
+      type: object
+      additionalProperties: false
+      required: [base]
+      properties:
+        base: {enum: [sdf, t], description: The method whose settings (config sdf or t) the variant starts from.}
+        parameters: {type: object, default: {}, description: "Settings of the base method to override, e.g. {normals: vertex}; checked against the base's settings."}
+        label: {type: string, description: "Legend label (default: the base's label and the overrides)."}
+  robustness_seeds:
+    enum: [independent, shared]
+    default: independent
+    description: >
+      Seeds of the runs of a distorted mesh in the robustness benchmarks. independent (SPEC 1,
+      the paper's protocol): q .. 2q-1, so R contains each estimator's own instability, whose
+      floor robustness.csv reports (distortion floor). shared: 0 .. q-1, the reference's
+      seeds, so one-to-one distortions share the random draws of the reference and R measures
+      little but the distortion. Scaling always shares seeds: it tests t(aS) = a t(S).
+  ablation:
+    type: object
+    description: The ablation experiment (fig_ablation, ablation.csv) - R of each variant against distortions beside its base method and delta_SDF and all their floors, and the accuracy of each variant on analytic meshes.
+    additionalProperties: false
+    default: {}
+    properties:
+      variants: {type: array, items: {type: string}, uniqueItems: true, default: [], description: Variants of variants to measure (none - no ablation experiment).}
+      meshes: {type: array, items: {type: string}, description: "Meshes to distort (default: benchmark_meshes)."}
+      distortions:
+        type: object
+        default: {}
+        description: Distortion name -> levels.
+        additionalProperties: {type: array, items: {type: number}, minItems: 1}
+      accuracy_meshes: {type: array, items: {type: string}, description: "Analytic meshes of the accuracy panel (default: the figures' sphere and torus and the ellipsoid grid's diagonal lambda = mu)."}
+  mesh_families:
+    type: object
+    description: "Family name -> real meshes (files, pose sets) of that family, e.g. {mechanical: [u], organic: [fish]}; the summary compares a family with the paper's meshes of the same kind. Analytic meshes are family analytic; unlisted real meshes are family real."
+    default: {}
+    additionalProperties: {type: array, items: {type: string}}
   sdf:
     type: object
     description: Keyword arguments of thickness.sdf (Table 3).
@@ -47,6 +91,9 @@ properties:
       tau: {type: number, exclusiveMinimum: 0, default: 0.8, description: Relative variation that stops the cone from closing.}
       iterations: {type: integer, minimum: 0, default: 10, description: Adaptive rounds after the first.}
       d_max: {type: number, exclusiveMinimum: 0, default: 0.2, description: Search bound as a fraction of the bounding-box diagonal.}
+      normals: {enum: [facet, vertex], default: facet, description: "Normal at a sample or query: its facet's (SPEC), or the vertex normals interpolated barycentrically (an ablation)."}
+      vertex_weighting: {enum: [angle, area], default: angle, description: Weighting of the vertex normals when normals is vertex.}
+      queries_in_cloud: {type: boolean, default: true, description: "Add the query points to the samples (Section 4.1.1); false is an ablation."}
   estimate_threads:
     type: integer
     minimum: 1

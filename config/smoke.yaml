@@ -24,6 +24,10 @@ distortions:
   scaling: {levels: [0.001, 1000]}
   rigid: {levels: [90]}
   pose: {levels: [30, 90], meshes: [cigar]}
+ablation:
+  meshes: [cigar]
+  distortions: {noise: [0.01], simplification: [0.1]}
+  accuracy_meshes: [sphere, cigar]
 figures:
   instability_mesh: cigar
   closeup_mesh: cigar

@@ -42,7 +42,6 @@ def plan(config, catalog):
     ValueError
         Naming the config key: an unknown distortion or mesh.
     """
-    registered = names()
     jobs, skipped = [], []
     default_meshes = list(config.get("benchmark_meshes") or [])
     for mesh in default_meshes:
@@ -50,31 +49,73 @@ def plan(config, catalog):
             raise ValueError(f"config key benchmark_meshes: unknown mesh {mesh!r}: choose "
                              f"among {', '.join(catalog)}")
     for name, entry in (config.get("distortions") or {}).items():
-        if name not in registered:
-            raise ValueError(f"config key distortions.{name}: unknown distortion {name!r}: "
-                             f"registered are {', '.join(registered)}")
         meshes = entry.get("meshes")
-        meshes = default_meshes if meshes is None else meshes
-        for mesh in meshes:
-            if mesh not in catalog:
-                raise ValueError(f"config key distortions.{name}.meshes: unknown mesh "
-                                 f"{mesh!r}: choose among {', '.join(catalog)}")
-            facets = catalog[mesh].get("facets")
-            for level in entry.get("levels", []):
-                text = level_string(level)
-                if name == "simplification" and facets is not None:
-                    kept = round(float(level) * facets)
-                    if 0 < float(level) <= 1 and kept < MIN_FACETS:
-                        skipped.append({
-                            "mesh": mesh, "distortion": name, "level": text, "facets": facets,
-                            "reason": f"keeps {kept} of {facets} facets, fewer than {MIN_FACETS}",
-                        })
-                        continue
-                jobs.append((mesh, name, text))
+        _distortion_jobs(f"distortions.{name}", name, entry.get("levels", []),
+                         default_meshes if meshes is None else meshes,
+                         f"distortions.{name}.meshes", catalog, jobs, skipped)
     for mesh, entry in catalog.items():
         if entry["kind"] == "pose_set":
             jobs.extend((mesh, POSE_SET, str(i)) for i in range(1, len(entry["files"])))
     return jobs, skipped
+
+
+def ablation_plan(config, catalog):
+    """The (mesh, distortion, level) triples of the ablation experiment (``config["ablation"]``).
+
+    Each distortion of ``ablation.distortions`` at each of its levels on each mesh of
+    ``ablation.meshes`` (default ``benchmark_meshes``); empty when ``ablation.variants`` is.
+    Simplification levels under 100 facets are skipped as in :func:`plan`.
+
+    Parameters
+    ----------
+    config : dict
+        A validated workflow config.
+    catalog : dict
+        From :func:`analytic.mesh_catalog.mesh_catalog`.
+
+    Returns
+    -------
+    jobs : list of (str, str, str)
+    skipped : list of dict
+
+    Raises
+    ------
+    ValueError
+        Naming the config key: an unknown distortion or mesh.
+    """
+    ablation = config.get("ablation") or {}
+    jobs, skipped = [], []
+    if not ablation.get("variants"):
+        return jobs, skipped
+    meshes = ablation.get("meshes")
+    meshes = list(config.get("benchmark_meshes") or []) if meshes is None else meshes
+    for name, levels in (ablation.get("distortions") or {}).items():
+        _distortion_jobs(f"ablation.distortions.{name}", name, levels, meshes, "ablation.meshes",
+                         catalog, jobs, skipped)
+    return jobs, skipped
+
+
+def _distortion_jobs(key, name, levels, meshes, meshes_key, catalog, jobs, skipped):
+    """Append the jobs of one distortion's levels on ``meshes`` (config keys for errors)."""
+    if name not in names():
+        raise ValueError(f"config key {key}: unknown distortion {name!r}: registered are "
+                         f"{', '.join(names())}")
+    for mesh in meshes:
+        if mesh not in catalog:
+            raise ValueError(f"config key {meshes_key}: unknown mesh {mesh!r}: choose among "
+                             f"{', '.join(catalog)}")
+        facets = catalog[mesh].get("facets")
+        for level in levels:
+            text = level_string(level)
+            if name == "simplification" and facets is not None:
+                kept = round(float(level) * facets)
+                if 0 < float(level) <= 1 and kept < MIN_FACETS:
+                    skipped.append({
+                        "mesh": mesh, "distortion": name, "level": text, "facets": facets,
+                        "reason": f"keeps {kept} of {facets} facets, fewer than {MIN_FACETS}",
+                    })
+                    continue
+            jobs.append((mesh, name, text))
 
 
 def level_string(level):

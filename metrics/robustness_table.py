@@ -7,17 +7,21 @@ from metrics import robustness
 from metrics._table import key_columns, load_runs, metric_columns, write_table
 
 COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets",
-           "local_median", "local_p90", "local_max", "mapping"]
+           "local_median", "local_p90", "local_max", "mapping", "seeds"]
 
 
 def robustness_table(rows, out):
     """Write ``robustness.csv``: global error R and quantiles of the local error R(f).
 
+    Rows whose distortion is ``floor`` compare the reference runs with a second, independent
+    seed set of the same mesh: each estimator's own noise floor under the R metric.
+
     Parameters
     ----------
     rows : list of dict
-        ``mesh, distortion, level, method, reference, distorted`` (runs paths) and
-        ``mapping`` (path of the nearest-facet map, or None for one-to-one distortions).
+        ``mesh, distortion, level, method, reference, distorted`` (runs paths), ``mapping``
+        (path of the nearest-facet map, or None for one-to-one distortions) and ``seeds``
+        ("independent" or "shared": whether the distorted runs reused the reference's seeds).
     out : str or Path
 
     Returns
@@ -33,7 +37,8 @@ def robustness_table(rows, out):
         table.append({**key_columns(row), **metric_columns(metric),
                       "local_median": quantiles[0],
                       "local_p90": quantiles[1], "local_max": quantiles[2],
-                      "mapping": "identity" if mapping is None else "nearest"})
+                      "mapping": "identity" if mapping is None else "nearest",
+                      "seeds": row.get("seeds", "")})
     return write_table(table, COLUMNS, out)
 
 

@@ -59,6 +59,21 @@ rule robustness_table:
         "robustness_table.py"
 
 
+rule ablation_table:
+    input:
+        row_files(ABLATION_ROWS, "reference", "distorted", "mapping", "truth"),
+    output:
+        "results/tables/ablation.csv",
+    params:
+        rows=ABLATION_ROWS,
+        bases=ABLATION_BASES,
+        code=CODE["metrics"],
+    log:
+        "results/logs/tables/ablation.log",
+    script:
+        "ablation_table.py"
+
+
 rule scaling_table:
     input:
         row_files(SCALING_ROWS, "reference", "distorted"),
@@ -94,6 +109,7 @@ rule summary_table:
         instability="results/tables/instability.csv",
         robustness="results/tables/robustness.csv",
         scaling="results/tables/scaling.csv",
+        meshes="results/tables/meshes.csv",
     output:
         "results/tables/summary.csv",
     params:

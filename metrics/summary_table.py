@@ -1,4 +1,23 @@
-"""Workflow step: every quantity of SPEC section 9, the paper's value beside ours."""
+"""Workflow step: every quantity of SPEC section 9, the paper's value beside ours.
+
+Like with like. The paper measured its distortions on the five meshes of its Table 2 (four
+articulated meshes and the mechanical U part), its pose robustness on an elephant's pose
+series, its remeshing on a face with a hat and its database instability and scaling on a
+392-mesh database; only the sphere, the torus and the ellipsoid grid are shapes we also
+have. So every row names the meshes our number comes from (``our_meshes``, ``family``) and
+the meshes the paper's came from (``paper_meshes``), and ``comparable`` is true only where
+the two are of the same family (analytic with analytic, our organic meshes with the paper's
+articulated ones, mechanical with the U part) and the paper gives a figure for the method.
+A row that is not comparable says so in its note and claims neither agreement nor
+disagreement. A distortion gets one row per family of our meshes (the U part, the paper's
+own mesh, a group of its own), and its note gives each method's noise floor over the same
+meshes (the ``floor`` rows of ``robustness.csv``: R between two independent seed sets of the
+undistorted mesh), so a reader sees whether the distortion moves the estimator beyond its
+own noise. Only the methods ``sdf`` and ``t`` enter the rows: named variants
+(``t_vertex_normals``...) and the floor rows never do.
+"""
+
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -6,8 +25,14 @@ import pandas as pd
 from analytic.workflow_step import run_step
 from metrics._table import load_runs, write_table
 
-COLUMNS = ["quantity", "method", "paper", "ours", "unit", "note"]
+COLUMNS = ["quantity", "method", "paper", "ours", "unit", "family", "our_meshes",
+           "paper_meshes", "comparable", "note"]
 METHODS = ("sdf", "t")
+LABELS = {"sdf": "delta_SDF", "t": "t"}
+#: The robustness rows of two independent seed sets of the undistorted mesh.
+FLOOR = "floor"
+#: The robustness rows of poses: articulated bends of a mesh, and given pose sets.
+POSES = ("pose", "pose_set")
 
 #: SPEC section 9: quantity -> (paper's delta_SDF, paper's t). Text, as the paper states it.
 PAPER = {
@@ -20,6 +45,8 @@ PAPER = {
     "grid_diagonal": ("better on the cigar diagonal", ""),
     "grid_sphere": ("", "better near the sphere"),
     "pose": ("16% (upper bound)", "11% (upper bound)"),
+    "pose_median": ("~10% (mean over facets of one pose, Figure 11b; no median given)",
+                    "~10% (mean over facets of one pose, Figure 11b; no median given)"),
     "noise": ("", "~0.5% (articulated), ~2% (U part)"),
     "smoothing": ("", "~3% (articulated), <0.2% (fish), >10% after 1 iteration (U)"),
     "soup": ("", "<=5% (articulated)"),
@@ -30,8 +57,183 @@ PAPER = {
     "segmentation": ("44 segments", "8 segments"),
 }
 
+_TABLE2_ARTICULATED = "Table 2 articulated meshes: Elephant, Fish, Giraffe, Armadillo"
+_TABLE2_U = "Table 2 mechanical part: the U"
+_DATABASE = "its 392-mesh database (articulated, non-articulated and mechanical shapes)"
+_ELEPHANT_POSES = "a pose series of the Elephant (85k facets)"
+_FACE = "a face with a hat (one organic mesh)"
+_GRID = "81 ellipsoids (lambda, mu, 1), lambda and mu in 0.2 ... 1"
 
-def summary_table(accuracy, instability, robustness, scaling, typical, grid, remeshing, out):
+#: Quantity -> the paper's meshes behind it, per family: family -> ((delta_SDF, t), meshes).
+#: A family's values are the part of PAPER that the paper states for that family.
+PAPER_SOURCES = {
+    "sphere": {"analytic": (PAPER["sphere"], "unit sphere, 1,740 facets")},
+    "torus": {"analytic": (PAPER["torus"], "torus (2.0, 0.5), 3,200 facets")},
+    "sphere_instability": {"analytic": (PAPER["sphere_instability"],
+                                        "unit sphere, 1,740 facets")},
+    "torus_instability": {"analytic": (PAPER["torus_instability"],
+                                       "torus (2.0, 0.5), 3,200 facets")},
+    "database_instability": {
+        "database": (PAPER["database_instability"], _DATABASE),
+        "articulated": (("~3%", "~0.5%"), ("the articulated meshes of its database (Figure 9a: "
+                                           "all around t 0.5%, delta_SDF 3%)")),
+        "mechanical": (("close to t's (near the diagonal)", ">2% (an outlier)"),
+                       "the U part in its database (Figure 9a)")},
+    "grid_mean": {"analytic": (PAPER["grid_mean"], _GRID)},
+    "grid_diagonal": {"analytic": (PAPER["grid_diagonal"], _GRID)},
+    "grid_sphere": {"analytic": (PAPER["grid_sphere"], _GRID)},
+    "pose": {"articulated": (PAPER["pose"], _ELEPHANT_POSES)},
+    "pose_median": {"articulated": (PAPER["pose_median"], _ELEPHANT_POSES)},
+    "noise": {"articulated": (("", "~0.5%"), _TABLE2_ARTICULATED),
+              "mechanical": (("", "~2%"), _TABLE2_U)},
+    "smoothing": {"articulated": (("", "~3% (Elephant, Armadillo, Giraffe), <0.2% (Fish)"),
+                                  _TABLE2_ARTICULATED),
+                  "mechanical": (("", ">10% after 1 iteration"), _TABLE2_U)},
+    "soup": {"articulated": (("", "<=5%"), _TABLE2_ARTICULATED),
+             "mechanical": (("", ""), _TABLE2_U + " (its curve is inconsistent; no figure)")},
+    "simplification": {
+        "articulated": (("", "robust down to 5% of the edges"),
+                        "Table 2: Armadillo, Fish, Giraffe (the Elephant breaks down earlier)"),
+        "mechanical": (("", "breaks down before 5% of the edges"), _TABLE2_U)},
+    "remeshing": {"organic": (PAPER["remeshing"], _FACE)},
+    "remeshing_local": {"organic": (PAPER["remeshing_local"], _FACE)},
+    "scaling": {"database": (PAPER["scaling"], _DATABASE)},
+    "segmentation": {"articulated": (PAPER["segmentation"],
+                                     "the Elephant (89k facets) with 3% noise")},
+}
+
+#: Our family -> the paper's families it is like. Our organic meshes (fish, armadillo, the
+#: lion's poses) stand for the paper's articulated ones; "real" (unclassified) is like none.
+MATCHES = {"analytic": ("analytic",), "organic": ("articulated", "organic"),
+           "articulated": ("articulated",), "mechanical": ("mechanical",)}
+#: Group labels in the order rows are written; other families follow in order of appearance.
+GROUP_ORDER = ("analytic", "organic", "articulated", "U part", "mechanical", "real")
+#: Our meshes that are the paper's own (SOURCES.md: u.off is the U of the paper's Table 2).
+PAPER_OWN = {"u": "U part"}
+
+
+class Families:
+    """The family of each of our meshes, from ``meshes.csv``.
+
+    Parameters
+    ----------
+    meshes : pandas.DataFrame or str or Path, optional
+        ``meshes.csv``: its ``family`` column ("analytic", or what the config's
+        ``mesh_families`` says of a real mesh, default "real"). Without the column a mesh is
+        analytic if its ``kind`` is, else "real".
+    analytic : iterable of str
+        Meshes known to be analytic, for meshes ``meshes`` does not name (without it: the
+        meshes of ``accuracy.csv``, which has rows for analytic meshes only).
+    """
+
+    def __init__(self, meshes=None, analytic=()):
+        if meshes is not None and not isinstance(meshes, pd.DataFrame):
+            meshes = pd.read_csv(meshes)
+        self._family, self._group = {}, {}
+        self._analytic = set(analytic)
+        if meshes is None:
+            return
+        for row in meshes.to_dict("records"):
+            family = row.get("family")
+            if not isinstance(family, str) or not family:
+                family = "analytic" if row.get("kind") == "analytic" else "real"
+            name = str(row["mesh"])
+            self._family[name] = family
+            source = row.get("source")
+            stem = Path(source).stem.lower() if isinstance(source, str) and source else ""
+            own = PAPER_OWN.get(name.lower()) or PAPER_OWN.get(stem)
+            self._group[name] = own if own and family == "mechanical" else family
+
+    def family(self, mesh):
+        """"analytic", "organic", "mechanical", "real"... of ``mesh``."""
+        if mesh in self._family:
+            return self._family[mesh]
+        return "analytic" if mesh in self._analytic else "real"
+
+    def group(self, mesh):
+        """The label of the rows ``mesh`` counts in: its family, or "U part" for the U."""
+        return self._group.get(mesh) or self.family(mesh)
+
+    def split(self, frame):
+        """``[(label, family, meshes, rows)]``: the rows of ``frame`` per group of meshes, in
+        GROUP_ORDER (meshes in order of appearance)."""
+        if frame is None or not len(frame):
+            return []
+        meshes = list(dict.fromkeys(frame["mesh"]))
+        seen = list(dict.fromkeys(self.group(m) for m in meshes))
+        labels = sorted(seen, key=lambda g: (GROUP_ORDER.index(g) if g in GROUP_ORDER
+                                             else len(GROUP_ORDER), seen.index(g)))
+        out = []
+        for label in labels:
+            members = [m for m in meshes if self.group(m) == label]
+            out.append((label, self.family(members[0]), members,
+                        frame[frame["mesh"].isin(members)]))
+        return out
+
+
+def benchmark_rows(robustness):
+    """The rows of ``robustness.csv`` behind the summary: methods sdf and t, no floor rows."""
+    rob = robustness
+    return rob[rob["method"].isin(METHODS) & (rob["distortion"] != FLOOR)]
+
+
+def floor_rows(robustness):
+    """The floor rows (two independent seed sets of the undistorted mesh) of sdf and t."""
+    rob = robustness
+    return rob[rob["method"].isin(METHODS) & (rob["distortion"] == FLOOR)]
+
+
+def floors(floor, meshes):
+    """Method -> mean floor R (fraction) over ``meshes`` (absent if not measured)."""
+    part = floor[floor["mesh"].isin(list(meshes))]
+    out = {}
+    for method in METHODS:
+        values = part.loc[part["method"] == method, "value"].dropna()
+        if len(values):
+            out[method] = float(values.mean())
+    return out
+
+
+def paper_source(key, family):
+    """``(paper family, (delta_SDF, t), meshes)`` the paper states for our ``family``, or
+    None when the paper has no meshes of that family behind ``key``."""
+    sources = PAPER_SOURCES.get(key, {})
+    for paper_family in MATCHES.get(family, ()):
+        if paper_family in sources:
+            return (paper_family, *sources[paper_family])
+    return None
+
+
+def _headline(key):
+    """The paper's sources of ``key`` as a whole: its database when it has one (the families
+    are then parts of it), else every family's."""
+    sources = PAPER_SOURCES.get(key, {})
+    return {"database": sources["database"]} if "database" in sources else sources
+
+
+def paper_meshes(key):
+    """All the paper's meshes behind ``key``, one line."""
+    return "; ".join(meshes for _, meshes in _headline(key).values())
+
+
+def paper_families(key):
+    """What the paper measured ``key`` on, e.g. "articulated and mechanical meshes"."""
+    names = list(_headline(key))
+    if names == ["database"]:
+        return "its 392-mesh database"
+    return " and ".join(names) + " meshes" if names else "no meshes"
+
+
+def mesh_list(meshes, limit=12):
+    """Mesh names, one line; long lists as a count and their ends."""
+    meshes = list(meshes)
+    if len(meshes) <= limit:
+        return ", ".join(meshes)
+    return f"{len(meshes)} meshes: {', '.join(meshes[:3])}, ..., {meshes[-1]}"
+
+
+def summary_table(accuracy, instability, robustness, scaling, typical, grid, remeshing, out,
+                  meshes=None):
     """Write ``summary.csv``.
 
     The time per mesh (SPEC section 9) is left out on purpose: timings differ from run to
@@ -41,7 +243,8 @@ def summary_table(accuracy, instability, robustness, scaling, typical, grid, rem
     Parameters
     ----------
     accuracy, instability, robustness, scaling : str or Path
-        The long-form tables.
+        The long-form tables. Only the methods sdf and t are read; ``robustness.csv``'s
+        ``floor`` rows give the noise floors quoted in the notes, never a row's value.
     typical : dict
         ``{"sphere": {"sdf": runs path, "t": ...}, "torus": {...}}`` for the typical values
         (median of the per-facet means); missing keys give empty cells.
@@ -52,43 +255,105 @@ def summary_table(accuracy, instability, robustness, scaling, typical, grid, rem
         The distortion behind the paper's remeshing numbers (quad_remeshing: the paper's
         route through a quad mesh).
     out : str or Path
+    meshes : str or Path, optional
+        ``meshes.csv``, whose ``family`` column groups the rows (see :class:`Families`).
+        Without it the meshes of ``accuracy.csv`` are analytic and every other is "real".
 
     Returns
     -------
     pandas.DataFrame
+        One row per quantity and method: ``quantity, method, paper, ours, unit, family,
+        our_meshes, paper_meshes, comparable, note``.
     """
     acc = pd.read_csv(accuracy)
+    acc = acc[acc["method"].isin(METHODS)]
     ins = pd.read_csv(instability)
+    ins = ins[ins["method"].isin(METHODS)]
     rob = pd.read_csv(robustness)
+    bench, floor = benchmark_rows(rob), floor_rows(rob)
     sca = pd.read_csv(scaling)
+    sca = sca[sca["method"].isin(METHODS)]
+    fam = Families(meshes, analytic=set(acc["mesh"]) | set(grid))
     rows = []
 
-    def add(key, quantity, values, unit="%", notes=None):
+    def add(key, quantity, values, unit="%", notes=None, family="", our=(), floor_of=None,
+            seeds=None):
+        source = paper_source(key, family)
         for i, method in enumerate(METHODS):
             value = values.get(method, np.nan) if values else np.nan
-            note = (notes or {}).get(method, "")
-            rows.append({"quantity": quantity, "method": method, "paper": PAPER[key][i],
-                         "ours": _round(value), "unit": unit, "note": note})
+            if source is not None:
+                paper, where = source[1][i], source[2]
+            else:
+                paper, where = PAPER[key][i], paper_meshes(key)
+            comparable = bool(source is not None and source[1][i] and np.isfinite(value))
+            if not np.isfinite(value):
+                verdict = "not measured"
+            elif comparable:
+                verdict = (f"comparable: our {family} meshes beside the paper's "
+                           f"{source[0]} ones")
+            elif source is not None:
+                verdict = (f"not comparable: the paper gives no {LABELS[method]} figure for its "
+                           f"{source[0]} meshes")
+            else:
+                verdict = (f"not comparable: ours on {family or 'mixed'} meshes, the paper's on "
+                           f"{paper_families(key)}; no agreement or disagreement is claimed")
+            parts = [verdict]
+            if (notes or {}).get(method, "") not in ("", verdict):
+                parts.append(notes[method])
+            if floor_of is not None:
+                parts.append(_floor_note(floor_of, method, value))
+            if seeds:
+                parts.append(f"distorted runs' seeds: {seeds}")
+            rows.append({"quantity": quantity, "method": method, "paper": paper,
+                         "ours": _round(value), "unit": unit, "family": family,
+                         "our_meshes": our if isinstance(our, str) else mesh_list(our),
+                         "paper_meshes": where, "comparable": comparable,
+                         "note": "; ".join(p for p in parts if p)})
+
+    def add_per_family(key, quantity, frame, make, reduce_label=None):
+        """Rows of a distortion, one per group of our meshes; ``make(rows) -> (values,
+        notes)`` on the group's rows. No rows at all: one empty row."""
+        groups = fam.split(frame)
+        if not groups:
+            add(key, quantity, {}, notes={m: "not measured" for m in METHODS})
+            return
+        for label, family, members, part in groups:
+            values, notes = make(part)
+            add(key, f"{quantity} ({label})", values, notes=notes, family=family, our=members,
+                floor_of=floors(floor, members), seeds=_seeds(part))
 
     for key, label in (("sphere", "unit sphere: typical value (median over facets)"),
                        ("torus", "torus (2.0, 0.5): typical value (median over facets)")):
         values, notes = {}, {}
         for method, path in typical.get(key, {}).items():
+            if method not in METHODS:
+                continue
             mu = np.nanmean(load_runs(path), axis=0)
             values[method] = float(np.nanmedian(mu))
             low, high = np.nanquantile(mu, [0.05, 0.95])
             notes[method] = f"5-95% of facets in [{low:.3f}, {high:.3f}]"
-        add(key, label, values, unit="mesh units", notes=notes)
+        mesh = typical.get("names", {}).get(key)
+        add(key, label, values, unit="mesh units", notes=notes,
+            family=fam.family(mesh) if mesh else "", our=[mesh] if mesh else [])
 
     reference = ins[ins["distortion"] == "none"]
     for key, label in (("sphere", "sphere: global instability I^q"),
                        ("torus", "torus: global instability I^q")):
         mesh = typical.get("names", {}).get(key)
-        add(f"{key}_instability", label, _percent(reference[reference["mesh"] == mesh]))
+        part = reference[reference["mesh"] == mesh]
+        add(f"{key}_instability", label, _percent(part),
+            family=fam.family(mesh) if mesh else "", our=list(dict.fromkeys(part["mesh"])))
     count = reference["mesh"].nunique()
+    groups = fam.split(reference)
     add("database_instability",
         f"mean global instability over our {count} reference meshes (paper: 392-mesh database)",
-        _percent(reference))
+        _percent(reference), family=groups[0][1] if len(groups) == 1 else "all",
+        our=list(dict.fromkeys(reference["mesh"])))
+    if len(groups) > 1:
+        for label, family, members, part in groups:
+            add("database_instability", f"reference meshes: mean global instability I^q "
+                f"({label})", _percent(part), family=family, our=members,
+                notes=_per_mesh(part, np.mean) if len(members) <= 12 else None)
 
     on_grid = acc[acc["mesh"].isin(grid)]
     lam = on_grid["mesh"].map(lambda m: grid[m][0])
@@ -96,48 +361,72 @@ def summary_table(accuracy, instability, robustness, scaling, typical, grid, rem
     cells = len(set(grid))
     mirrored = 0
     if "mirror_of" in on_grid:
-        mirrored = on_grid.loc[on_grid["mirror_of"].fillna("") != "", "mesh"].nunique()
+        twin = on_grid["mirror_of"]
+        mirrored = on_grid.loc[twin.notna() & (twin.astype(str) != ""), "mesh"].nunique()
     mirrored = f", {mirrored} of them mirrored" if mirrored else ""
+    values = [v for cell in grid.values() for v in cell]
+    where = (f"ellipsoid grid: {cells} meshes (lambda, mu, 1), lambda and mu in "
+             f"{min(values):g} ... {max(values):g}{mirrored}") if values else ""
+    grid_family = fam.family(next(iter(grid))) if grid else ""
     add("grid_mean", f"ellipsoid grid ({cells} meshes{mirrored}): mean global accuracy",
-        _percent(on_grid), notes=_wins(on_grid))
+        _percent(on_grid), notes=_wins(on_grid), family=grid_family, our=where)
     diagonal = on_grid[np.isclose(lam, mu)]
     add("grid_diagonal", "ellipsoid grid, cigar diagonal lambda = mu: mean global accuracy",
-        _percent(diagonal), notes=_wins(diagonal))
+        _percent(diagonal), notes=_wins(diagonal), family=grid_family,
+        our=list(dict.fromkeys(diagonal["mesh"])))
     near = on_grid[(lam >= 0.8) & (mu >= 0.8)]
     add("grid_sphere", "ellipsoid grid near the sphere (lambda, mu >= 0.8): mean global accuracy",
-        _percent(near), notes=_wins(near))
+        _percent(near), notes=_wins(near), family=grid_family,
+        our=list(dict.fromkeys(near["mesh"])))
 
-    poses = rob[rob["distortion"].isin(["pose", "pose_set"])]
-    add("pose", "pose: largest global error R^q over the poses", _percent(poses, np.max),
-        notes=_per_mesh(poses, np.max))
-    noise = rob[(rob["distortion"] == "noise") & (rob["level"] <= 0.001)]
-    add("noise", "noise s <= 0.1%: mean global error", _percent(noise),
-        notes=_per_mesh(noise, np.mean))
-    smooth = rob[rob["distortion"] == "smoothing"]
-    strongest = smooth[smooth["level"] == smooth["level"].max()] if len(smooth) else smooth
-    first = smooth[smooth["level"] == smooth["level"].min()] if len(smooth) else smooth
-    top = f"{strongest['level'].max():g}" if len(smooth) else "?"
-    add("smoothing", f"Taubin smoothing, {top} iterations: mean global error", _percent(strongest),
-        notes={m: f"per mesh: {_per_mesh(strongest, np.mean)[m]}; after "
-                  f"{first['level'].min():g}: {_per_mesh(first, np.mean)[m]}" for m in METHODS}
-        if len(smooth) else None)
-    soup = rob[(rob["distortion"] == "soup") & (rob["level"] <= 0.3)]
-    add("soup", "triangle soup r <= 30%: largest global error", _percent(soup, np.max),
-        notes=_per_mesh(soup, np.max))
-    simp = rob[rob["distortion"] == "simplification"]
+    poses = bench[bench["distortion"].isin(POSES)]
+    add_per_family("pose", "pose: largest global error R^q over the poses", poses,
+                   lambda part: (_percent(part, np.max), _per_mesh(part, np.max)))
+    add_per_family("pose_median", "pose: median local error over facets, mean over the poses",
+                   poses, lambda part: (
+                       _percent(part, np.mean, column="local_median"),
+                       {m: f"mean global error (mean over facets) over the poses: "
+                           f"{_fmt(_percent(part).get(m))}; per mesh: "
+                           f"{_per_mesh(part, np.mean, column='local_median')[m]}"
+                        for m in METHODS}))
+    noise = bench[(bench["distortion"] == "noise") & (bench["level"] <= 0.001)]
+    add_per_family("noise", "noise s <= 0.1%: mean global error", noise,
+                   lambda part: (_percent(part), _per_mesh(part, np.mean)))
+    smooth = bench[bench["distortion"] == "smoothing"]
+
+    def smoothing(part):
+        strongest = part[part["level"] == part["level"].max()]
+        first = part[part["level"] == part["level"].min()]
+        return _percent(strongest), {
+            m: f"at {part['level'].max():g} iterations, per mesh: "
+               f"{_per_mesh(strongest, np.mean)[m]}; after {part['level'].min():g}: "
+               f"{_per_mesh(first, np.mean)[m]}" for m in METHODS}
+
+    top = f"{smooth['level'].max():g}" if len(smooth) else "?"
+    add_per_family("smoothing", f"Taubin smoothing, {top} iterations: mean global error",
+                   smooth, smoothing)
+    soup = bench[(bench["distortion"] == "soup") & (bench["level"] <= 0.3)]
+    add_per_family("soup", "triangle soup r <= 30%: largest global error", soup,
+                   lambda part: (_percent(part, np.max), _per_mesh(part, np.max)))
+    simp = bench[bench["distortion"] == "simplification"]
     at5 = simp[np.isclose(simp["level"], 0.05)]
-    add("simplification", "simplification to 5% of the edges: mean global error",
-        _percent(at5), notes={m: "per mesh: " + _per_mesh(at5, np.mean)[m] + "; smallest "
-                              "fraction with R <= 5%: " + _robust_down_to(simp, m)
-                              for m in METHODS} if len(simp) else None)
-    remesh = rob[rob["distortion"] == remeshing]
-    add("remeshing", f"remeshing ({remeshing}): mean global error", _percent(remesh),
-        notes=_per_mesh(remesh, np.mean))
-    add("remeshing_local", f"remeshing ({remeshing}): largest local error",
-        _percent(remesh, np.max, column="local_max"))
+    add_per_family("simplification", "simplification to 5% of the edges: mean global error",
+                   at5, lambda part: (_percent(part), {
+                       m: "per mesh: " + _per_mesh(part, np.mean)[m] + "; smallest fraction "
+                          "with R <= 5%: " + _robust_down_to(simp[simp["mesh"].isin(
+                              part["mesh"])], m) for m in METHODS}))
+    remesh = bench[bench["distortion"] == remeshing]
+    add_per_family("remeshing", f"remeshing ({remeshing}): mean global error", remesh,
+                   lambda part: (_percent(part), _per_mesh(part, np.mean)))
+    add_per_family("remeshing_local", f"remeshing ({remeshing}): largest local error", remesh,
+                   lambda part: (_percent(part, np.max, column="local_max"),
+                                 _per_mesh(part, np.max, column="local_max")))
+    scale_groups = fam.split(sca)
     add("scaling", "scaling alpha in the config: largest relative error of alpha~",
         _percent(sca, np.max, column="relative_error"), notes=_per_mesh(
-            sca, np.max, column="relative_error"))
+            sca, np.max, column="relative_error"),
+        family=scale_groups[0][1] if len(scale_groups) == 1 else ("all" if len(sca) else ""),
+        our=list(dict.fromkeys(sca["mesh"])))
     add("segmentation", "segmentation of a noisy (3%) elephant: segments", {}, unit="segments",
         notes={m: "not reproduced: segmentation is outside this benchmark" for m in METHODS})
     return write_table(rows, COLUMNS, out)
@@ -145,6 +434,27 @@ def summary_table(accuracy, instability, robustness, scaling, typical, grid, rem
 
 def _round(value):
     return float(f"{value:.6g}") if np.isfinite(value) else np.nan
+
+
+def _fmt(percent):
+    return "not measured" if percent is None or not np.isfinite(percent) else f"{percent:.3g}%"
+
+
+def _floor_note(floor_of, method, value):
+    """The note part quoting ``method``'s floor; ``value`` is the row's number (percent)."""
+    if method not in floor_of:
+        return "own floor not measured"
+    level = 100.0 * floor_of[method]
+    note = f"own floor {level:.3g}% (same meshes, two independent seed sets)"
+    if np.isfinite(value) and level > 0:
+        note += f": {value / level:.3g}x the floor"
+    return note
+
+
+def _seeds(frame):
+    if "seeds" not in frame:
+        return ""
+    return ", ".join(str(s) for s in dict.fromkeys(frame["seeds"].dropna()))
 
 
 def _percent(frame, reduce=np.mean, column="value"):
@@ -168,9 +478,11 @@ def _per_mesh(frame, reduce, column="value"):
 
 def _wins(frame):
     """How many meshes each method is the more accurate on (the note of the grid rows)."""
+    frame = frame[frame["method"].isin(METHODS)]
     pivot = frame.pivot_table(index="mesh", columns="method", values="value")
     if not set(METHODS) <= set(pivot.columns) or not len(pivot):
         return None
+    pivot = pivot.dropna(subset=list(METHODS))
     t_better = int((pivot["t"] < pivot["sdf"]).sum())
     return {"sdf": f"more accurate on {len(pivot) - t_better} of {len(pivot)} meshes",
             "t": f"more accurate on {t_better} of {len(pivot)} meshes"}
@@ -187,7 +499,8 @@ def _robust_down_to(simp, method):
 def _main(snakemake):
     i = snakemake.input
     summary_table(i.accuracy, i.instability, i.robustness, i.scaling, snakemake.params.typical,
-                  snakemake.params.grid, snakemake.params.remeshing, snakemake.output[0])
+                  snakemake.params.grid, snakemake.params.remeshing, snakemake.output[0],
+                  meshes=i.meshes)
 
 
 if "snakemake" in globals():

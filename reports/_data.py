@@ -18,6 +18,16 @@ def local_error(reference, distorted, mapping=None):
     return robustness(np.load(reference), np.load(distorted), m).local
 
 
+def floors(robustness_table):
+    """``{(mesh, method): R}`` of the floor rows of a robustness table (a pandas frame).
+
+    The floor is R between two independent seed sets of the undistorted mesh: what the
+    estimator's own randomness alone gives, below which no distortion can be told apart.
+    """
+    rows = robustness_table[robustness_table["distortion"] == "floor"]
+    return {(r.mesh, r.method): float(r.value) for r in rows.itertuples()}
+
+
 def positive(values):
     """The finite, strictly positive entries (what a log axis can show)."""
     values = np.asarray(values, dtype=np.float64)

@@ -84,7 +84,8 @@ _SHOWN = next((c for c in REMESH_CASES if c["distortion"] == FIG["remeshing"]),
 FIGURE_NAMES = (["fig06_gallery", "fig07_sphere_torus"]
                 + (["fig08_ellipsoids"] if GRID else []) + ["fig09_instability"]
                 + (["fig11_pose"] if POSES else []) + list(DISTORTION_FIGURES)
-                + (["fig16_remeshing"] if _SHOWN else []) + ["fig_runtime"])
+                + (["fig16_remeshing"] if _SHOWN else [])
+                + (["fig_ablation"] if ABLATION_ROWS else []) + ["fig_runtime"])
 FIGURES = [p for name in FIGURE_NAMES for p in _figure(name).values()]
 COLORED = ([g["colored"] for g in GALLERY_PARAMS]
            + [f"results/colored/{name}.ply" for name in DISTORTION_FIGURES]

@@ -6,10 +6,9 @@ import matplotlib.pyplot as plt
 from matplotlib.colors import Normalize
 
 from analytic.read_ply import read_ply
-from analytic.workflow_step import run_step
 from reports._data import facet_means
 from reports.render import draw_mesh
-from reports.style import THICKNESS_CMAP, THICKNESS_UNIT, save_figure
+from reports.style import THICKNESS_CMAP, THICKNESS_UNIT, figure_step, save_figure
 from thickness.write_colored_ply import write_colored_ply
 
 
@@ -46,4 +45,4 @@ def _main(snakemake):
 
 
 if "snakemake" in globals():
-    run_step(snakemake, _main)  # noqa: F821
+    figure_step(snakemake, _main)  # noqa: F821

@@ -3,9 +3,8 @@
 import matplotlib.pyplot as plt
 import numpy as np
 
-from analytic.workflow_step import run_step
 from metrics import histogram, instability, shared_bins
-from reports.style import METHOD_COLOR, METHOD_LABEL, THICKNESS_UNIT, save_figure
+from reports.style import METHOD_COLOR, METHOD_LABEL, THICKNESS_UNIT, figure_step, save_figure
 
 
 def fig07_sphere_torus(panels, png, pdf):
@@ -47,4 +46,4 @@ def _main(snakemake):
 
 
 if "snakemake" in globals():
-    run_step(snakemake, _main)  # noqa: F821
+    figure_step(snakemake, _main)  # noqa: F821

@@ -7,8 +7,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.patches import Rectangle
 
-from analytic.workflow_step import run_step
-from reports.style import ERROR_CMAP, METHOD_LABEL, save_figure
+from reports.style import ERROR_CMAP, METHOD_LABEL, figure_step, save_figure
 
 
 def fig08_ellipsoids(accuracy, meshes, png, pdf, methods=("t", "sdf")):
@@ -82,4 +81,4 @@ def _main(snakemake):
 
 
 if "snakemake" in globals():
-    run_step(snakemake, _main)  # noqa: F821
+    figure_step(snakemake, _main)  # noqa: F821

@@ -4,9 +4,8 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from analytic.workflow_step import run_step
 from metrics import instability
-from reports.style import METHOD_COLOR, METHOD_LABEL, save_figure
+from reports.style import METHOD_COLOR, METHOD_LABEL, figure_step, save_figure
 
 
 def _diagonal(ax, values):
@@ -76,4 +75,4 @@ def _main(snakemake):
 
 
 if "snakemake" in globals():
-    run_step(snakemake, _main)  # noqa: F821
+    figure_step(snakemake, _main)  # noqa: F821

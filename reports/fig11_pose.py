@@ -4,13 +4,16 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from analytic.workflow_step import run_step
-from reports._data import local_error, positive
-from reports.style import ERROR_UNIT, MARKERS, METHOD_COLOR, METHOD_LABEL, save_figure
+from reports._data import floors, local_error, positive
+from reports.style import ERROR_UNIT, MARKERS, METHOD_COLOR, METHOD_LABEL, figure_step, save_figure
 
 
 def fig11_pose(table, poses, png, pdf):
     """(a) global error per pose, delta_SDF against t; (b) local error of the worst pose.
+
+    Panel (a) draws each mesh's floors (R between two independent seed sets of its
+    undistorted mesh) as a dashed box: a pose inside it moves neither estimator beyond its
+    own seed-to-seed noise.
 
     Parameters
     ----------
@@ -21,8 +24,9 @@ def fig11_pose(table, poses, png, pdf):
         "distorted": path}} of every pose.
     png, pdf : str or Path
     """
-    data = pd.read_csv(table)
-    data = data[data["distortion"].isin(["pose", "pose_set"])]
+    everything = pd.read_csv(table)
+    floor = floors(everything)
+    data = everything[everything["distortion"].isin(["pose", "pose_set"])]
     pivot = data.pivot_table(index=["mesh", "distortion", "level"], columns="method",
                              values="value") * 100
     figure, (a, b) = plt.subplots(1, 2, figsize=(12, 5.2))
@@ -33,9 +37,18 @@ def fig11_pose(table, poses, png, pdf):
             tag = f"{level:g} deg" if distortion == "pose" else f"pose {level:g}"
             a.annotate(tag, (row["t"], row["sdf"]), fontsize=7, xytext=(3, 3),
                        textcoords="offset points")
-    values = pivot.to_numpy().ravel()
+        # each method's floor on this mesh: a pose inside the box is within the seed noise
+        if (mesh, "t") in floor and (mesh, "sdf") in floor:
+            x, y = 100 * floor[(mesh, "t")], 100 * floor[(mesh, "sdf")]
+            a.plot([0, x, x], [y, y, 0], color="0.35", lw=0.9, ls=(0, (4, 3)))
+            a.annotate(f"{mesh} floor", (x, y), fontsize=7, color="0.35", xytext=(3, -9),
+                       textcoords="offset points")
+    values = np.concatenate([pivot.to_numpy().ravel(), 100 * np.array(list(floor.values()))])
     low, high = 0.0, np.nanmax(values) * 1.15 if values.size else 1.0
     a.plot([low, high], [low, high], "k--", lw=1, label="y = x")
+    if floor:
+        a.plot([], [], color="0.35", lw=0.9, ls=(0, (4, 3)),
+               label="floor: two seed sets of the undistorted mesh (t, " + r"$\delta_{SDF}$)")
     a.set_xlim(low, high)
     a.set_ylim(low, high)
     a.set_xlabel(f"global error of {METHOD_LABEL['t']} (%)")
@@ -72,4 +85,4 @@ def _main(snakemake):
 
 
 if "snakemake" in globals():
-    run_step(snakemake, _main)  # noqa: F821
+    figure_step(snakemake, _main)  # noqa: F821

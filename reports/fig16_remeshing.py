@@ -2,18 +2,28 @@
 
 import matplotlib.pyplot as plt
 import numpy as np
+import pandas as pd
 from matplotlib.colors import Normalize
 
 from analytic.read_ply import read_ply
-from analytic.workflow_step import run_step
-from reports._data import local_error, positive
+from reports._data import floors, local_error, positive
 from reports.render import draw_mesh
-from reports.style import ERROR_CMAP, ERROR_UNIT, METHOD_COLOR, METHOD_LABEL, save_figure
+from reports.style import (
+    ERROR_CMAP,
+    ERROR_UNIT,
+    METHOD_COLOR,
+    METHOD_LABEL,
+    figure_step,
+    save_figure,
+)
 from thickness.write_colored_ply import write_colored_ply
 
 
-def fig16_remeshing(mesh, reference_ply, cases, shown, png, pdf, colored):
+def fig16_remeshing(mesh, reference_ply, cases, shown, png, pdf, colored, table=None):
     """(a) distribution of the local error per remeshing of one mesh; (b) the coloured mesh.
+
+    Panel (a) marks each method's floor on the mesh (R between two independent seed sets of
+    the undistorted mesh, from ``table``) as a vertical dashed line.
 
     Parameters
     ----------
@@ -24,6 +34,8 @@ def fig16_remeshing(mesh, reference_ply, cases, shown, png, pdf, colored):
     shown : dict
         ``distortion, level`` of the case drawn on the mesh (panel b).
     png, pdf, colored : str or Path
+    table : str or Path, optional
+        ``robustness.csv``, for the floors.
     """
     figure = plt.figure(figsize=(13, 5.4))
     a = figure.add_subplot(1, 2, 1)
@@ -44,6 +56,12 @@ def fig16_remeshing(mesh, reference_ply, cases, shown, png, pdf, colored):
                    ls=styles[i % len(styles)], weights=np.full(kept.size, 100.0 / local.size),
                    label=f"{METHOD_LABEL[method]}, {case['distortion']} {case['level']}: "
                          f"global {np.nanmean(local):.2f}%, max {np.nanmax(local):.1f}%")
+    floor = floors(pd.read_csv(table)) if table else {}
+    for method in dict.fromkeys(m for case in cases for m in case["runs"]):
+        if (mesh, method) in floor:
+            a.axvline(100 * floor[(mesh, method)], color=METHOD_COLOR[method], lw=1.0,
+                      ls=(0, (4, 3)), label=f"floor of {METHOD_LABEL[method]} (global): "
+                                            f"{100 * floor[(mesh, method)]:.2f}%")
     a.set_xscale("log")
     a.set_xlabel(f"local error $R^q(f)$, {ERROR_UNIT}")
     a.set_ylabel("facets (% per bin)")
@@ -68,8 +86,8 @@ def fig16_remeshing(mesh, reference_ply, cases, shown, png, pdf, colored):
 def _main(snakemake):
     p = snakemake.params
     fig16_remeshing(p.mesh, snakemake.input.reference, p.cases, p.shown, snakemake.output.png,
-                    snakemake.output.pdf, snakemake.output.colored)
+                    snakemake.output.pdf, snakemake.output.colored, snakemake.input.table)
 
 
 if "snakemake" in globals():
-    run_step(snakemake, _main)  # noqa: F821
+    figure_step(snakemake, _main)  # noqa: F821

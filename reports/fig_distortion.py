@@ -8,10 +8,18 @@ from matplotlib.colors import LogNorm
 
 import distortions
 from analytic.read_ply import read_ply
-from analytic.workflow_step import run_step
-from reports._data import local_error, positive
+from reports._data import floors, local_error, positive
 from reports.render import draw_mesh
-from reports.style import ERROR_CMAP, ERROR_UNIT, MARKERS, METHOD_COLOR, METHOD_LABEL, save_figure
+from reports.style import (
+    ERROR_CMAP,
+    ERROR_UNIT,
+    MARKERS,
+    METHOD_COLOR,
+    METHOD_LABEL,
+    figure_step,
+    linestyle,
+    save_figure,
+)
 from thickness.write_colored_ply import write_colored_ply
 
 
@@ -19,7 +27,8 @@ def fig_distortion(title, distortion, table, closeup, png, pdf, colored):
     """The three panels of a distortion benchmark figure (Figures 12 to 15 of the paper).
 
     (a) global error against level for every benchmark mesh, colour = method, marker =
-    mesh; (b) sorted local error of t per level on the close-up mesh, log axis; (c) the
+    mesh, each mesh's floor (R between two independent seed sets of the undistorted mesh) a
+    thin dashed line in the method's colour, marked by the mesh's marker at the right; (b) sorted local error of t per level on the close-up mesh, log axis; (c) the
     close-up mesh at the strongest level (the last level of the config) coloured by the
     local error of t (on the reference mesh when the distortion re-tessellates).
 
@@ -36,20 +45,30 @@ def fig_distortion(title, distortion, table, closeup, png, pdf, colored):
     colored : str or Path
         PLY of panel (c), for MeshLab.
     """
-    data = pd.read_csv(table)
-    data = data[data["distortion"] == distortion]
+    everything = pd.read_csv(table)
+    floor = floors(everything)
+    data = everything[everything["distortion"] == distortion]
     figure = plt.figure(figsize=(17, 5.3))
     a = figure.add_subplot(1, 3, 1)
+    levels = data["level"].to_numpy()
     for i, (mesh, group) in enumerate(data.groupby("mesh", sort=False)):
         for method, rows in group.groupby("method", sort=False):
             rows = rows.sort_values("level")
             a.plot(rows["level"], 100 * rows["value"], marker=MARKERS[i % len(MARKERS)],
-                   color=METHOD_COLOR[method], ls="-" if method == "t" else ":",
+                   color=METHOD_COLOR[method], ls=linestyle(method),
                    label=f"{mesh}, {METHOD_LABEL[method]}")
-    levels = data["level"].to_numpy()
+            if (mesh, method) in floor:
+                a.axhline(100 * floor[(mesh, method)], color=METHOD_COLOR[method], lw=0.8,
+                          ls=(0, (4, 3)), alpha=0.7)
+                a.plot([levels.max()], [100 * floor[(mesh, method)]], ls="none",
+                       marker=MARKERS[i % len(MARKERS)], mfc="none", ms=5,
+                       color=METHOD_COLOR[method])
+    if floor:
+        a.plot([], [], color="0.4", lw=0.8, ls=(0, (4, 3)),
+               label="floor: two seed sets of the undistorted mesh")
     if levels.size and levels.min() > 0 and levels.max() / levels.min() > 20:
         a.set_xscale("log")
-    if len(data) and (data["value"] > 0).all():
+    if len(data) and (data["value"] > 0).all() and all(v > 0 for v in floor.values()):
         a.set_yscale("log")
     a.set_xlabel(distortions.level_label(distortion))
     a.set_ylabel(f"global error $R^q$, {ERROR_UNIT}")
@@ -69,6 +88,10 @@ def fig_distortion(title, distortion, table, closeup, png, pdf, colored):
     b.set_yscale("log")
     b.set_xlabel("facets sorted by local error (% of the facets)")
     b.set_ylabel(f"local error $R^q(f)$ of t, {ERROR_UNIT}")
+    floor_t = floor.get((closeup["mesh"], "t"))
+    if floor_t is not None:
+        b.axhline(100 * floor_t, color="0.3", lw=0.9, ls=(0, (4, 3)),
+                  label=f"floor of t (global): {100 * floor_t:.2f}%")
     b.set_title(f"(b) local error of t per level on {closeup['mesh']}")
     b.legend(fontsize=7.5, loc="upper left")
 
@@ -101,4 +124,4 @@ def _main(snakemake):
 
 
 if "snakemake" in globals():
-    run_step(snakemake, _main)  # noqa: F821
+    figure_step(snakemake, _main)  # noqa: F821

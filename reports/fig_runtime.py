@@ -3,8 +3,7 @@
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from analytic.workflow_step import run_step
-from reports.style import METHOD_COLOR, METHOD_LABEL, save_figure
+from reports.style import METHOD_COLOR, METHOD_LABEL, figure_step, save_figure
 
 
 def fig_runtime(table, png, pdf):
@@ -38,4 +37,4 @@ def _main(snakemake):
 
 
 if "snakemake" in globals():
-    run_step(snakemake, _main)  # noqa: F821
+    figure_step(snakemake, _main)  # noqa: F821

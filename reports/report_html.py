@@ -13,6 +13,17 @@ import yaml
 
 from analytic import atomic_output
 from analytic.workflow_step import run_step
+from metrics.summary_table import (
+    Families,
+    benchmark_rows,
+    floor_rows,
+    floors,
+    mesh_list,
+    paper_families,
+    paper_meshes,
+    paper_source,
+)
+from reports.ablation_findings import ablation_findings
 
 PACKAGES = ("numpy", "scipy", "trimesh", "embreex", "libigl", "pymeshlab",
             "fast-simplification", "pandas", "matplotlib", "snakemake", "thickness-bench")
@@ -27,8 +38,15 @@ TITLES = {
     "fig14_soup": "Figure 14 - robustness to triangle soup",
     "fig15_simplification": "Figure 15 - robustness to simplification",
     "fig16_remeshing": "Figure 16 - robustness to remeshing",
+    "fig_ablation": "Ablation - estimator variants",
     "fig_runtime": "Run time",
 }
+#: Distortion -> the SPEC section 9 quantity whose meshes the paper measured it on.
+PAPER_EXPERIMENT = {"noise": "noise", "smoothing": "smoothing", "soup": "soup",
+                    "simplification": "simplification", "remeshing": "remeshing",
+                    "quad_remeshing": "remeshing", "pose": "pose", "pose_set": "pose"}
+#: The distortions on which the paper shows both estimators (Figure 11); Figures 12-16 show t.
+PAPER_BOTH_METHODS = ("pose", "pose_set")
 
 
 def report_html(figures, tables, config, names, out, configfiles=(), invocation_started=None):
@@ -54,16 +72,24 @@ def report_html(figures, tables, config, names, out, configfiles=(), invocation_
         (the workflow's ``onstart`` writes it); the page states the wall time since then.
     """
     t = {name: pd.read_csv(path) for name, path in tables.items()}
-    captions = _captions(t, names)
+    families = _families(t)
+    captions = _captions(t, names, families)
+    claims = (robustness_claims(t["robustness"], families) if "robustness" in t
+              else pd.DataFrame())
     parts = [_HEAD, "<h1>thickness-bench: robust thickness estimation, reproduced</h1>",
              ("<p class='lead'>Every figure and table of the evaluation (Section 5) of "
               "<i>Robust thickness estimation</i>, recomputed by <code>snakemake</code> on "
               "this machine, next to what the paper reported. Our meshes are not the paper's "
               "(analytic shapes and public meshes): compare the shape of the results, not the "
               "digits.</p>"), _run_facts(t, config, invocation_started), "<nav>" + " &middot; ".join(
-                 f"<a href='#{n}'>{html.escape(TITLES.get(n, n).split(' - ')[0])}</a>"
-                 for n in figures) + "</nav>",
+                 ["<a href='#summary'>Summary</a>"]
+                 + (["<a href='#claims'>t against &delta;<sub>SDF</sub></a>"] if len(claims)
+                    else [])
+                 + [f"<a href='#{n}'>{html.escape(TITLES.get(n, n).split(' - ')[0])}</a>"
+                    for n in figures]) + "</nav>",
              "<h2 id='summary'>Summary: the paper's numbers beside ours</h2>", _summary(t)]
+    if len(claims):
+        parts.append(_claims_section(claims))
     for name, path in figures.items():
         data = base64.b64encode(Path(path).read_bytes()).decode("ascii")
         parts.append(f"<section id='{name}'><h2>{html.escape(TITLES.get(name, name))}</h2>"
@@ -124,25 +150,46 @@ def _wall_time(invocation_started):
 _LABEL = {"t": "t", "sdf": "&delta;<sub>SDF</sub>"}
 
 
+def _text(value):
+    return "" if value is None or (not isinstance(value, str) and pd.isna(value)) else str(value)
+
+
+def _true(value):
+    if isinstance(value, str):
+        return value.strip().lower() == "true"
+    return bool(value) and not pd.isna(value)
+
+
 def _summary(t):
     if "summary" not in t:
         return ""
     s = t["summary"].copy()
     rows = []
     for quantity, group in s.groupby("quantity", sort=False):
-        cells = [f"<td class='q'>{html.escape(quantity)}</td>"]
+        first = group.iloc[0]
+        ours_on, paper_on = _text(first.get("our_meshes")), _text(first.get("paper_meshes"))
+        cells = [f"<td class='q'>{html.escape(quantity)}</td>",
+                 "<td class='meshes'>" + (f"<b>ours:</b> {html.escape(ours_on)}<br>" if ours_on
+                                          else "")
+                 + (f"<b>paper:</b> {html.escape(paper_on)}" if paper_on else "") + "</td>"]
         for method in ("sdf", "t"):
             row = group[group["method"] == method]
             if not len(row):
                 cells += ["<td></td>"] * 2
                 continue
             row = row.iloc[0]
-            paper = "" if pd.isna(row["paper"]) else html.escape(str(row["paper"]))
+            paper = html.escape(_text(row["paper"]))
             unit = "" if row["unit"] in ("mesh units", "segments") else "%"
             ours = "&ndash;" if pd.isna(row["ours"]) else f"{row['ours']:.3g}{unit}"
-            note = "" if pd.isna(row["note"]) else html.escape(str(row["note"]))
+            note = html.escape(_text(row["note"]))
+            known = "comparable" in row.index
+            like = _true(row["comparable"]) if known else None
+            mark = ("" if like is None or pd.isna(row["ours"]) else
+                    "<span class='like'>like with like</span>" if like else
+                    "<span class='unlike'>not comparable</span>")
             cells.append(f"<td class='paper'>{paper}</td>")
-            cells.append(f"<td class='ours' title='{note}'><b>{ours}</b>"
+            cells.append(f"<td class='ours{'' if like or like is None else ' nc'}' "
+                         f"title='{note}'><b>{ours}</b> {mark}"
                          + (f"<div class='note'>{note}</div>" if note else "") + "</td>")
         rows.append("<tr>" + "".join(cells) + "</tr>")
     runtime = t.get("runtime")
@@ -150,12 +197,143 @@ def _summary(t):
         med = runtime.groupby("method")["seconds_per_run"].median()
         rows.append("<tr><td class='q'>time per run (paper: per mesh, 8 cores, 2.93 GHz; "
                     "ours: median, one core; not in summary.csv, see runtime.csv)</td>"
+                    "<td class='meshes'><b>ours:</b> every estimate job; <b>paper:</b> its "
+                    "database</td>"
                     f"<td class='paper'>~10 s</td><td class='ours'><b>{med.get('sdf', np.nan):.2f} s</b></td>"
                     f"<td class='paper'>~30 s</td><td class='ours'><b>{med.get('t', np.nan):.2f} s</b></td></tr>")
-    head = ("<tr><th rowspan=2>quantity (SPEC section 9)</th><th colspan=2>&delta;<sub>SDF</sub>"
-            "</th><th colspan=2>t</th></tr><tr><th>paper</th><th>ours</th><th>paper</th>"
-            "<th>ours</th></tr>")
-    return f"<table class='summary'>{head}{''.join(rows)}</table>"
+    head = ("<tr><th rowspan=2>quantity (SPEC section 9)</th><th rowspan=2>meshes</th>"
+            "<th colspan=2>&delta;<sub>SDF</sub></th><th colspan=2>t</th></tr><tr><th>paper</th>"
+            "<th>ours</th><th>paper</th><th>ours</th></tr>")
+    intro = ("<p>Each row names the meshes our number comes from and those the paper's came "
+             "from. <span class='like'>like with like</span> marks a number measured on meshes "
+             "of the paper's family (analytic with analytic, our organic meshes with its "
+             "articulated ones, mechanical with its U part); <span class='unlike'>not "
+             "comparable</span> sets numbers from different families side by side and claims "
+             "neither agreement nor disagreement. Distortion rows carry each method's noise "
+             "floor (R between two independent seed sets of the undistorted mesh) in their "
+             "note.</p>")
+    return f"{intro}<table class='summary'>{head}{''.join(rows)}</table>"
+
+
+def _families(t):
+    """The family of every mesh, from meshes.csv (accuracy.csv's meshes are analytic)."""
+    acc = t.get("accuracy")
+    return Families(t.get("meshes"), analytic=set(acc["mesh"]) if acc is not None else ())
+
+
+def _paper_key(distortion):
+    return PAPER_EXPERIMENT.get(distortion)
+
+
+def robustness_claims(robustness, families):
+    """Whether "t is more robust than delta_SDF" holds, per distortion and family of meshes.
+
+    Parameters
+    ----------
+    robustness : pandas.DataFrame
+        ``robustness.csv``. Only methods sdf and t count; the floor rows give the floors.
+    families : metrics.summary_table.Families
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per distortion (in table order) and group of meshes (the summary's: the
+        families, the U part on its own): ``distortion, family, group, meshes, levels,
+        cells`` (the (mesh, level) cells with both methods), ``sdf, t`` (mean R over those
+        cells, fractions), ``sdf_floor, t_floor`` (mean floor R over the group's meshes),
+        ``t_wins`` (cells where t's R is the smaller), ``verdict`` ("holds": t's mean is the
+        smaller and it wins more than half the cells; "does not hold": the larger, winning
+        fewer than half; otherwise "mixed"), ``floor_note`` (whether each method moves beyond
+        its own floor), ``paper_meshes`` and ``paper_family`` ("yes" when the paper measured
+        that distortion on meshes of this family).
+    """
+    bench, floor = benchmark_rows(robustness), floor_rows(robustness)
+    out = []
+    for distortion in dict.fromkeys(bench["distortion"]):
+        part = bench[bench["distortion"] == distortion]
+        key = _paper_key(distortion)
+        for label, family, members, rows in families.split(part):
+            level = rows["level"].fillna(-np.inf)
+            cells = rows.assign(level=level).pivot_table(
+                index=["mesh", "level"], columns="method", values="value", aggfunc="mean")
+            both = (cells.dropna(subset=["sdf", "t"]) if {"sdf", "t"} <= set(cells.columns)
+                    else cells.iloc[0:0])
+            n = len(both)
+            sdf, t = (float(both["sdf"].mean()), float(both["t"].mean())) if n else (np.nan,
+                                                                                    np.nan)
+            wins = int((both["t"] < both["sdf"]).sum()) if n else 0
+            if not n:
+                verdict = "not measured"
+            elif t < sdf and 2 * wins > n:
+                verdict = "holds"
+            elif t > sdf and 2 * wins < n:
+                verdict = "does not hold"
+            else:
+                verdict = "mixed"
+            floor_of = floors(floor, members)
+            source = paper_source(key, family) if key else None
+            levels = sorted({lv for lv in rows["level"].dropna()})
+            out.append({
+                "distortion": distortion, "family": family, "group": label,
+                "meshes": mesh_list(members), "levels": ", ".join(f"{v:g}" for v in levels),
+                "cells": n, "sdf": sdf, "t": t, "sdf_floor": floor_of.get("sdf", np.nan),
+                "t_floor": floor_of.get("t", np.nan), "t_wins": wins, "verdict": verdict,
+                "floor_note": _floor_note(sdf, t, floor_of),
+                "paper_meshes": (source[2] if source else paper_meshes(key) if key
+                                 else "not in the paper"),
+                "paper_family": "yes" if source else "no"})
+    return pd.DataFrame(out, columns=[
+        "distortion", "family", "group", "meshes", "levels", "cells", "sdf", "t", "sdf_floor",
+        "t_floor", "t_wins", "verdict", "floor_note", "paper_meshes", "paper_family"])
+
+
+def _floor_note(sdf, t, floor_of):
+    if not {"sdf", "t"} <= set(floor_of):
+        return "floors not measured"
+    within = [name for name, value, method in (("delta_SDF", sdf, "sdf"), ("t", t, "t"))
+              if np.isfinite(value) and value <= floor_of[method]]
+    if len(within) == 2:
+        return ("neither moves beyond its own floor: the difference is each estimator's own "
+                "noise, not its robustness")
+    if within:
+        return f"{within[0]} stays within its own floor"
+    return "both move beyond their own floors"
+
+
+def _claims_section(claims):
+    rows = []
+    for c in claims.to_dict("records"):
+        verdict = {"holds": "holds", "does not hold": "does not hold",
+                   "mixed": "mixed", "not measured": "not measured"}[c["verdict"]]
+        paper = ("the paper's family" if c["paper_family"] == "yes" else
+                 "not the paper's family" if c["paper_meshes"] != "not in the paper"
+                 else "not in the paper")
+        rows.append(
+            "<tr>" + "".join(f"<td>{x}</td>" for x in (
+                html.escape(str(c["distortion"])), html.escape(str(c["group"])),
+                html.escape(str(c["meshes"])), html.escape(str(c["levels"])),
+                _pct(c["sdf"]), _pct(c["t"]), _pct(c["sdf_floor"]), _pct(c["t_floor"]),
+                f"{c['t_wins']} of {c['cells']}",
+                (f"<b class='v-{verdict.replace(' ', '-')}'>{verdict}</b>"
+                 f"<div class='note'>{html.escape(c['floor_note'])}</div>"),
+                f"{paper}<div class='note'>{html.escape(str(c['paper_meshes']))}</div>"))
+            + "</tr>")
+    head = ("<tr><th>distortion</th><th>our meshes (family)</th><th>meshes</th><th>levels</th>"
+            "<th>mean R &delta;<sub>SDF</sub></th><th>mean R t</th><th>floor &delta;<sub>SDF</sub>"
+            "</th><th>floor t</th><th>(mesh, level) cells t wins</th><th>t more robust?</th>"
+            "<th>paper's meshes</th></tr>")
+    return ("<h2 id='claims'>Is t more robust than &delta;<sub>SDF</sub>? Per distortion and "
+            "mesh family</h2><p>The paper's claim (abstract, Section 5.3): t is more robust than "
+            "&delta;<sub>SDF</sub>. It compares the two only on poses (Figure 11: t more "
+            "consistent on almost all of an elephant's poses); Figures 12 to 16 show t alone, "
+            "on its Table 2 meshes. Here, from <code>robustness.csv</code>: the mean global "
+            "error R of each method over a family's meshes and the distortion's levels (the "
+            "(mesh, level) cells where both were measured), each method's floor (mean R between "
+            "two independent seed sets of the same undistorted meshes), and how many cells t "
+            "has the smaller R. <i>holds</i>: t's mean is the smaller and t wins more than half "
+            "the cells; <i>does not hold</i>: the reverse; <i>mixed</i>: otherwise. A family "
+            "that is not the paper's says nothing about the paper's meshes.</p>"
+            f"<table class='claims small'>{head}{''.join(rows)}</table>")
 
 
 def _frame(frame):
@@ -177,12 +355,16 @@ def _mirrored(frame):
     """How many meshes of ``frame`` are mirrored ellipsoid-grid cells (``mirror_of`` set)."""
     if "mirror_of" not in frame:
         return 0
-    return int(frame.loc[frame["mirror_of"].fillna("") != "", "mesh"].nunique())
+    twin = frame["mirror_of"]
+    return int(frame.loc[twin.notna() & (twin.astype(str) != ""), "mesh"].nunique())
 
 
-def _captions(t, names):
+def _captions(t, names, families=None):
     acc, ins, rob = t.get("accuracy"), t.get("instability"), t.get("robustness")
     sca, meshes = t.get("scaling"), t.get("meshes")
+    families = families if families is not None else _families(t)
+    if rob is not None:
+        floor, rob = floor_rows(rob), benchmark_rows(rob)
     c = {}
     c["fig06_gallery"] = ("The paper shows a subset of its 392-mesh database coloured by t on a "
                           "blue-to-red ramp, each mesh on its own scale. We show our analytic and "
@@ -236,40 +418,58 @@ def _captions(t, names):
                    "<code>ellipsoid_grid.mirror: false</code> computes every cell."
                    if mirrored else ""))
     if ins is not None:
-        ref = ins[ins["distortion"] == "none"]
+        ref = ins[(ins["distortion"] == "none") & ins["method"].isin(("sdf", "t"))]
         pivot = ref.pivot_table(index="mesh", columns="method", values="value")
         above = int((pivot.get("sdf") > pivot.get("t")).sum()) if {"t", "sdf"} <= set(pivot) else 0
         mirrored = _mirrored(ref)
         mirrored = (f" (mirrored ellipsoid-grid cells among them: {mirrored}, each with its "
                     "twin's values; see Figure 8)" if mirrored else "")
+        groups = families.split(ref)
+        per_family = "; ".join(
+            f"{_family_phrase('database_instability', label, family, members)}: "
+            f"{_pct(_mean(part, 'sdf'))} against {_pct(_mean(part, 't'))}"
+            for label, family, members, part in groups) if len(groups) > 1 else ""
         c["fig09_instability"] = (
-            "Paper: over 392 meshes the global instability averages 3.4% for "
-            "&delta;<sub>SDF</sub> and 0.58% for t, t below 3% everywhere; per facet (Armadillo) "
+            "Paper: over its 392-mesh database the global instability averages 3.4% for "
+            "&delta;<sub>SDF</sub> and 0.58% for t, t below 3% everywhere, the articulated "
+            "meshes around 0.5% for t and 3% for &delta;<sub>SDF</sub>; per facet (Armadillo) "
             "t is mostly below &delta;<sub>SDF</sub> (points above the diagonal). "
-            f"Measured over our {len(pivot)} reference meshes{mirrored}: mean "
+            f"Measured over our {len(pivot)} reference meshes{mirrored}, which are not the "
+            "paper's database (so the means are not compared with its means): mean "
             f"{_pct(_mean(ref, 'sdf'))} for &delta;<sub>SDF</sub> and {_pct(_mean(ref, 't'))} for "
             f"t; &delta;<sub>SDF</sub> is the less stable on {above} of {len(pivot)} meshes. "
-            f"Panel (b) shows {html.escape(str(names.get('instability_mesh')))}.")
+            + (f"Per family of our meshes: {per_family}. " if per_family else "")
+            + f"Panel (b) shows {html.escape(str(names.get('instability_mesh')))}.")
     if rob is not None:
         pose = rob[rob["distortion"].isin(["pose", "pose_set"])]
         if len(pose):
+            parts = []
+            for label, family, members, part in families.split(pose):
+                poses = part[["mesh", "distortion", "level"]].drop_duplicates().shape[0]
+                parts.append(
+                    f"{_family_phrase('pose', label, family, members)}: {poses} poses, at most "
+                    f"{_pct(part.loc[part['method'] == 'sdf', 'value'].max())} for "
+                    f"&delta;<sub>SDF</sub> and "
+                    f"{_pct(part.loc[part['method'] == 't', 'value'].max())} for t"
+                    + _floors_phrase(floor, members))
             c["fig11_pose"] = (
-                "Paper: on the elephant's poses the global error is at most 16% for "
-                "&delta;<sub>SDF</sub> and 11% for t, t more consistent for almost all poses. "
-                f"Measured over {pose[['mesh', 'distortion', 'level']].drop_duplicates().shape[0]} "
-                f"poses (articulated bends of an analytic cigar, and pose sets when configured): at "
-                f"most {_pct(pose.loc[pose['method'] == 'sdf', 'value'].max())} for "
-                f"&delta;<sub>SDF</sub> and {_pct(pose.loc[pose['method'] == 't', 'value'].max())} for t.")
+                "Paper: on the elephant's poses (articulated) the global error is at most 16% "
+                "for &delta;<sub>SDF</sub> and 11% for t, t more consistent for almost all poses. "
+                "Measured, per family of our meshes (articulated bends of an analytic mesh, and "
+                "pose sets when configured): " + "; ".join(parts) + ".")
         paper = {
-            "noise": ("Paper: for articulated meshes and s &le; 0.1% t stays consistent (global "
-                      "error about 0.5%; the U part about 2%); above 0.5% the error grows fast."),
-            "smoothing": ("Paper: after 20 Taubin iterations the global error of t is about 3% "
-                          "on articulated meshes and below 0.2% on the smooth fish, while the "
-                          "sharp U part is above 10% after one iteration."),
-            "soup": ("Paper: t stays consistent up to r = 30% on articulated meshes (global "
-                     "error at most about 5%): it hardly depends on the connectivity."),
-            "simplification": ("Paper: t is robust down to 5% of the edges on the Armadillo, "
-                               "the Fish and the Giraffe; the U and the elephant break down earlier."),
+            "noise": ("Paper, on its Table 2 meshes: for articulated meshes and s &le; 0.1% t "
+                      "stays consistent (global error about 0.5%; the U part about 2%); above "
+                      "0.5% the error grows fast."),
+            "smoothing": ("Paper, on its Table 2 meshes: after 20 Taubin iterations the global "
+                          "error of t is about 3% on articulated meshes and below 0.2% on the "
+                          "smooth fish, while the sharp U part is above 10% after one iteration."),
+            "soup": ("Paper, on its Table 2 meshes: t stays consistent up to r = 30% on "
+                     "articulated meshes (global error at most about 5%): it hardly depends on "
+                     "the connectivity."),
+            "simplification": ("Paper, on its Table 2 meshes: t is robust down to 5% of the "
+                               "edges on the Armadillo, the Fish and the Giraffe; the U and the "
+                               "elephant break down earlier."),
         }
         for name, distortion in (("fig12_noise", "noise"), ("fig13_smoothing", "smoothing"),
                                  ("fig14_soup", "soup"),
@@ -277,32 +477,80 @@ def _captions(t, names):
             part = rob[rob["distortion"] == distortion]
             if not len(part):
                 continue
-            levels = sorted(part["level"].unique())
-            first, last = part[part["level"] == levels[0]], part[part["level"] == levels[-1]]
-            c[name] = (paper[distortion] + f" Measured on {part['mesh'].nunique()} meshes: mean "
-                       f"global error of t {_pct(_mean(first, 't'))} at level {levels[0]:g} and "
-                       f"{_pct(_mean(last, 't'))} at level {levels[-1]:g} (&delta;<sub>SDF</sub>: "
-                       f"{_pct(_mean(first, 'sdf'))} and {_pct(_mean(last, 'sdf'))}). Local-error "
-                       "panels: t only.")
+            items = []
+            for label, family, members, rows in families.split(part):
+                levels = sorted(rows["level"].unique())
+                first = rows[rows["level"] == levels[0]]
+                last = rows[rows["level"] == levels[-1]]
+                items.append(
+                    f"{_family_phrase(distortion, label, family, members)}: mean global error "
+                    f"of t {_pct(_mean(first, 't'))} at level {levels[0]:g} and "
+                    f"{_pct(_mean(last, 't'))} at level {levels[-1]:g} (&delta;<sub>SDF</sub>: "
+                    f"{_pct(_mean(first, 'sdf'))} and {_pct(_mean(last, 'sdf'))})"
+                    + _floors_phrase(floor, members))
+            c[name] = (paper[distortion] + " Measured, per family of our meshes: "
+                       + "; ".join(items) + ". Local-error panels: t only.")
         remesh = rob[rob["distortion"] == names.get("remeshing")]
         if len(remesh):
+            items = []
+            for label, family, members, rows in families.split(remesh):
+                items.append(
+                    f"{_family_phrase('remeshing', label, family, members)}: global error "
+                    f"{_pct(_mean(rows, 't'))} for t, largest local error "
+                    f"{_pct(rows.loc[rows['method'] == 't', 'local_max'].max())}; "
+                    f"&delta;<sub>SDF</sub> {_pct(_mean(rows, 'sdf'))}"
+                    + _floors_phrase(floor, members))
             c["fig16_remeshing"] = (
-                "Paper: after re-tessellating the face-with-hat through a quad mesh the global "
-                "error of t is about 0.23%, the local error below 2% everywhere. Measured "
-                f"({html.escape(str(names.get('remeshing')))}, mean over {remesh['mesh'].nunique()} "
-                f"meshes): global error {_pct(_mean(remesh, 't'))} for t, largest local error "
-                f"{_pct(remesh.loc[remesh['method'] == 't', 'local_max'].max())}; "
-                f"&delta;<sub>SDF</sub> {_pct(_mean(remesh, 'sdf'))}.")
+                "Paper: after re-tessellating one organic mesh, a face with a hat, through a "
+                "quad mesh the global error of t is about 0.23%, the local error below 2% "
+                f"everywhere. Measured ({html.escape(str(names.get('remeshing')))}), per family "
+                "of our meshes: " + "; ".join(items) + ".")
     if sca is not None and len(sca):
+        sca = sca[sca["method"].isin(("sdf", "t"))]
         c.setdefault("fig16_remeshing", "")
         c["fig16_remeshing"] += (f" Scaling (Section 5.3.1): the relative error of "
                                  f"&alpha;&#771; is at most {_pct(sca['relative_error'].max())} "
-                                 "(paper: below 0.01%).")
+                                 f"on our {sca['mesh'].nunique()} scaled meshes (paper: below "
+                                 "0.01% over its 392-mesh database; not the same meshes).")
     c["fig_runtime"] = ("Paper: about 10 s per mesh for &delta;<sub>SDF</sub> and 30 s for t "
                         "(8 cores at 2.93 GHz), t 2 to 5 times slower. Measured: seconds per "
                         "seeded run of each estimate job on this machine, one ray-casting thread "
                         "per job; t's cost follows the sample count n, not the facet count.")
     return c
+
+
+def _ablation_caption(ablation, config):
+    """What the ablation measured, in sentences computed from ``ablation.csv``."""
+    variants = config.get("variants") or {}
+    labels = {"t": "t", "sdf": "δ_SDF"}
+    labels.update({name: v.get("label") or name for name, v in variants.items()})
+    described = "; ".join(
+        f"{labels[name]} = {v['base']} with "
+        + ", ".join(f"{k}: {value}" for k, value in (v.get("parameters") or {}).items())
+        for name, v in variants.items() if name in set(ablation["method"]))
+    return html.escape(
+        "The paper leaves open which normal a sample takes (\"the normal at p\"; SPEC takes the "
+        "facet's) and adds the query points to the cloud (Section 4.1.1). Each variant changes "
+        f"one such choice ({described}); distorted runs use seeds independent of the "
+        "reference's, and each method's floor is R between two seed sets of the undistorted "
+        "mesh. Measured: ") + " ".join(html.escape(s) for s in ablation_findings(ablation, labels))
+
+
+def _family_phrase(key, label, family, members):
+    """"on organic meshes (fish, armadillo; the paper's family)" or "...; not the paper's
+    family: no comparison"."""
+    source = paper_source(key, family)
+    tag = (f"like the paper's {source[0]} meshes" if source else
+           f"not the paper's family, which is {paper_families(key)}: no comparison")
+    return f"on {html.escape(label)} meshes ({html.escape(mesh_list(members, 6))}; {tag})"
+
+
+def _floors_phrase(floor, members):
+    floor_of = floors(floor, members)
+    if not floor_of:
+        return ""
+    return (", own floors " + " and ".join(
+        f"{_pct(floor_of[m])} ({_LABEL[m]})" for m in ("sdf", "t") if m in floor_of))
 
 
 def _versions():
@@ -327,7 +575,9 @@ img{max-width:100%;border:1px solid #eee}.caption{color:#333;max-width:1100px}
 table{border-collapse:collapse;font-size:.9em}td,th{border:1px solid #ddd;padding:4px 8px;vertical-align:top}
 th{background:#f3f3f3}.summary td.q{max-width:330px}.summary td.paper{color:#555;max-width:170px}
 .summary td.ours{max-width:230px}.note{font-size:.78em;color:#666;font-weight:normal}
-.small{font-size:.82em}pre{background:#f7f7f7;padding:1em;font-size:.8em;overflow-x:auto}
+.small{font-size:.82em}.summary td.meshes{max-width:260px;font-size:.8em;color:#444}
+.like{font-size:.72em;color:#1a7f37;white-space:nowrap}.unlike{font-size:.72em;color:#a15c00;white-space:nowrap}
+td.nc b{color:#777}.v-holds{color:#1a7f37}.v-does-not-hold{color:#b42318}.v-mixed{color:#a15c00}pre{background:#f7f7f7;padding:1em;font-size:.8em;overflow-x:auto}
 ul.facts{color:#333}code{background:#f3f3f3;padding:0 3px}
 </style></head><body>"""
 

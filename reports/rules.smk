@@ -110,6 +110,7 @@ rule fig16_remeshing:
     input:
         _files(REMESH_CASES),
         reference=f"results/meshes/{_REMESH_MESH}/reference.ply",
+        table="results/tables/robustness.csv",
     output:
         png=_report("fig16_remeshing", "Robustness"),
         pdf="results/figures/fig16_remeshing.pdf",
@@ -123,6 +124,20 @@ rule fig16_remeshing:
         "results/logs/figures/fig16_remeshing.log",
     script:
         "fig16_remeshing.py"
+
+
+rule fig_ablation:
+    input:
+        table="results/tables/ablation.csv",
+    output:
+        png=_report("fig_ablation", "Ablation"),
+        pdf="results/figures/fig_ablation.pdf",
+    params:
+        code=CODE["reports"],
+    log:
+        "results/logs/figures/fig_ablation.log",
+    script:
+        "fig_ablation.py"
 
 
 rule fig_runtime:
@@ -153,6 +168,7 @@ rule report_html:
         names={"sphere": FIG["sphere"], "torus": FIG["torus"], "remeshing": FIG["remeshing"],
                "instability_mesh": FIG["instability_mesh"]},
         code=CODE["reports"],
+        metrics_code=CODE["metrics"],  # the claims and families come from metrics.summary_table
     log:
         "results/logs/report.log",
     script:

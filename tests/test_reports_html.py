@@ -7,9 +7,13 @@ import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
+import numpy as np
 import pandas as pd
+import pytest
+from test_metrics_summary_table import GRID, write_tables
 
-from reports.report_html import report_html
+from metrics.summary_table import Families, summary_table
+from reports.report_html import report_html, robustness_claims
 
 
 def test_the_report_embeds_its_figures_and_reads_its_numbers_from_the_tables(tmp_path):
@@ -36,3 +40,100 @@ def test_the_report_embeds_its_figures_and_reads_its_numbers_from_the_tables(tmp
     assert "1.23%" in page and "0.0321%" in page and "~2.5%" in page
     assert "Config used" in page and "snakemake" in page and "numpy" in page
     assert re.search(rf"<b>7 min [3-9] s \(since {began:%H:%M:%S}\)</b>", page)
+
+
+# Like with like: the claim "t is more robust than delta_SDF" per distortion and family, on
+# the synthetic table set of test_metrics_summary_table (variant and floor rows included).
+
+
+def _claims(tmp_path):
+    p = write_tables(tmp_path / "tables")
+    accuracy = pd.read_csv(p["accuracy"])
+    families = Families(p["meshes"], analytic=set(accuracy["mesh"]))
+    claims = robustness_claims(pd.read_csv(p["robustness"]), families)
+    return {(c["distortion"], c["group"]): c for c in claims.to_dict("records")}, claims
+
+
+def test_the_claims_table_has_one_row_per_distortion_and_family_from_sdf_and_t_only(tmp_path):
+    claims, frame = _claims(tmp_path)
+    assert list(frame[frame["distortion"] == "noise"]["group"]) == [
+        "analytic", "organic", "U part", "mechanical", "real"]
+    assert "floor" not in set(frame["distortion"])
+    expected = {  # (distortion, group): (sdf, t, t wins, cells, verdict)
+        ("noise", "analytic"): (1.2 / 6, 1.02 / 6, 4, 6, "holds"),  # ties at s = 1% are no win
+        ("noise", "organic"): (1.16 / 6, 1.016 / 6, 4, 6, "holds"),
+        ("noise", "U part"): (0.7 / 3, 0.54 / 3, 2, 3, "holds"),
+        ("noise", "mechanical"): (0.3, 1.1 / 3, 0, 3, "does not hold"),
+        ("noise", "real"): (0.01, 0.02, 0, 3, "does not hold"),
+        ("pose", "analytic"): (0.15, 0.10, 2, 2, "holds"),
+        ("pose_set", "organic"): (0.14, 0.12, 1, 2, "mixed"),
+        ("quad_remeshing", "organic"): (0.02, 0.0023, 1, 1, "holds"),
+        ("smoothing", "U part"): (0.25, 0.16, 2, 2, "holds"),
+        ("soup", "real"): (0.00065, 0.0008, 1, 2, "mixed"),
+    }
+    for key, (sdf, t, wins, cells, verdict) in expected.items():
+        c = claims[key]
+        assert (c["sdf"], c["t"]) == (pytest.approx(sdf), pytest.approx(t)), key
+        assert (c["t_wins"], c["cells"], c["verdict"]) == (wins, cells, verdict), key
+    assert (claims[("noise", "analytic")]["sdf_floor"],
+            claims[("noise", "analytic")]["t_floor"]) == (pytest.approx(0.02), pytest.approx(0.002))
+    assert claims[("noise", "U part")]["t_floor"] == pytest.approx(0.03)
+    assert claims[("noise", "organic")]["levels"] == "0.0001, 0.001, 0.01"
+    assert claims[("noise", "organic")]["meshes"] == "fish, armadillo"
+
+
+def test_the_claims_say_which_families_are_the_papers_and_where_the_floor_hides_the_effect(
+        tmp_path):
+    claims, _ = _claims(tmp_path)
+    paper = {key: c["paper_family"] for key, c in claims.items()}
+    assert paper[("noise", "organic")] == paper[("noise", "U part")] == "yes"
+    assert paper[("noise", "analytic")] == paper[("noise", "real")] == "no"
+    assert paper[("pose", "analytic")] == "no" and paper[("pose_set", "organic")] == "yes"
+    assert paper[("quad_remeshing", "organic")] == "yes"
+    assert "Elephant" in claims[("noise", "organic")]["paper_meshes"]
+    assert "U" not in claims[("noise", "organic")]["paper_meshes"]  # the articulated ones only
+    assert claims[("noise", "U part")]["paper_meshes"] == "Table 2 mechanical part: the U"
+    assert claims[("soup", "real")]["floor_note"].startswith("neither moves beyond")
+    assert claims[("smoothing", "organic")]["floor_note"].startswith("neither moves beyond")
+    assert claims[("noise", "analytic")]["floor_note"] == "both move beyond their own floors"
+
+
+def test_the_report_shows_the_claims_and_compares_captions_within_a_family_only(tmp_path):
+    p = write_tables(tmp_path / "tables")
+    summary = tmp_path / "tables" / "summary.csv"
+    summary_table(p["accuracy"], p["instability"], p["robustness"], p["scaling"], p["typical"],
+                  GRID, "quad_remeshing", summary, meshes=p["meshes"])
+    figure, ax = plt.subplots()
+    ax.plot([0, 1], [0, 1])
+    figure.savefig(tmp_path / "blank.png")
+    plt.close(figure)
+    figures = {name: tmp_path / "blank.png" for name in (
+        "fig09_instability", "fig11_pose", "fig12_noise", "fig13_smoothing", "fig16_remeshing")}
+    tables = {name: p[name] for name in ("meshes", "accuracy", "instability", "robustness",
+                                         "scaling")}
+    tables["summary"] = summary
+    out = tmp_path / "report.html"
+    report_html(figures, tables, {"q": 4}, {"sphere": "sphere", "torus": "torus",
+                                            "remeshing": "quad_remeshing"}, out)
+    page = out.read_text()
+    claims = page[page.index("id='claims'"):page.index("<section id='fig09_instability'>")]
+    assert "does not hold" in claims and "mixed" in claims and "holds" in claims
+    assert "0 of 3" in claims and "4 of 6" in claims  # t's wins: wingnut, organic noise
+    assert "36.7%" in claims and "30%" in claims  # wingnut: mean R of t and delta_SDF
+    assert "900%" not in page and "700%" not in page  # no variant or floor value anywhere
+    assert "not comparable" in page and "like with like" in page
+    noise = page[page.index("<section id='fig12_noise'>"):]
+    noise = noise[:noise.index("</section>")]
+    assert "on analytic meshes (sphere, cigar; not the paper's family" in noise
+    assert "on organic meshes (fish, armadillo; like the paper's articulated meshes)" in noise
+    assert "on U part meshes (u; like the paper's mechanical meshes)" in noise
+    pose = page[page.index("<section id='fig11_pose'>"):]
+    pose = pose[:pose.index("</section>")]
+    assert "on analytic meshes (cigar; not the paper's family" in pose
+    assert "on organic meshes (lion; like the paper's articulated meshes): 2 poses" in pose
+    remesh = page[page.index("<section id='fig16_remeshing'>"):]
+    remesh = remesh[:remesh.index("</section>")]
+    assert "on organic meshes (fish; like the paper's organic meshes): global error 0.23%" in remesh
+    assert "not the same meshes" in remesh  # scaling: ours are not the paper's database
+    assert "which are not the paper's database" in page
+    assert np.isfinite(pd.read_csv(summary)["ours"]).any()

@@ -58,6 +58,26 @@ def test_runs_average_seeds_and_print_the_instability(torus_file, tmp_path):
     np.testing.assert_allclose(np.load(out), expected, rtol=1e-12)
 
 
+@pytest.mark.parametrize(
+    "options, parameters",
+    [
+        (["--normals", "vertex"], {"normals": "vertex"}),
+        (["--normals", "vertex", "--vertex-weighting", "area", "--no-queries-in-cloud"],
+         {"normals": "vertex", "vertex_weighting": "area", "queries_in_cloud": False}),
+    ],
+)
+def test_normal_and_cloud_options_reach_t(torus_file, tmp_path, options, parameters):
+    out = tmp_path / "t.npy"
+    result = _thickness(torus_file, "--method", "t", "--out", out, *options, *FAST)
+    assert result.returncode == 0, result.stderr
+    V, F = analytic.load_mesh(torus_file)
+    import thickness
+
+    expected = thickness.robust(V, F, seed=0, n_tilde=3000, **parameters)
+    np.testing.assert_array_equal(np.load(out), expected)
+    assert not np.array_equal(expected, thickness.robust(V, F, seed=0, n_tilde=3000))
+
+
 def test_a_shared_mesh(shared_meshes, tmp_path):
     result = _thickness(shared_meshes / "angle_block.stl", "--method", "sdf", "--out",
                         tmp_path / "v.npy")
@@ -76,6 +96,9 @@ def test_a_shared_mesh(shared_meshes, tmp_path):
         ("mesh", ["--colored", "x.obj"], "--colored must end in .ply"),
         ("mesh", ["--runs", "0"], "--runs must be at least 1"),
         ("mesh", ["--k", "0", "--method", "t"], "k must be"),
+        ("mesh", ["--normals", "x"], "--normals must be 'facet' or 'vertex', got 'x'"),
+        ("mesh", ["--vertex-weighting", "cot", "--method", "sdf"],
+         "--vertex-weighting must be 'angle' or 'area', got 'cot'"),
     ],
 )
 def test_bad_input_exits_2_with_one_line(torus_file, tmp_path, content, args, message):

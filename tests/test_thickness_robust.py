@@ -173,3 +173,175 @@ def test_k_over_n_holds_the_ratio():
     V, F = analytic.sphere(1.0, 12, 10)
     _, info = thickness.robust(V, F, n_tilde=1e4, k_over_n=0.01, return_info=True)
     assert info["k"] == round(0.01 * info["n"])
+
+
+def test_vertex_normals_bring_t_on_the_sphere_closer_to_one():
+    # The facet normals of the paper's sphere miss its centre by up to 0.1 rad, so their
+    # half-diameter points scatter and t lands near 0.93; the interpolated vertex normals
+    # point at the centre to within 0.004 rad (angle) or 0.018 (area).
+    # Measured, n_tilde 5e3, seeds 0 to 2: facet 0.928, vertex 0.9918, area 0.988.
+    V, F = analytic.sphere()
+    facet = np.median(thickness.robust(V, F, seed=0, n_tilde=5e3))
+    vertex, info = thickness.robust(V, F, seed=0, n_tilde=5e3, normals="vertex",
+                                    return_info=True)
+    area = thickness.robust(V, F, seed=0, n_tilde=5e3, normals="vertex",
+                            vertex_weighting="area")
+    assert 0.90 < facet < 0.95
+    assert 0.985 < np.median(vertex) < 1.0
+    assert 0.98 < np.median(area) < np.median(vertex)
+    assert 1.0 - np.median(vertex) < 0.25 * (1.0 - facet)
+    assert info["normals"] == "vertex" and info["vertex_weighting"] == "angle"
+    assert info["normal_fallbacks"] == 0 and info["queries_in_cloud"] is True
+
+
+@pytest.mark.parametrize("weighting", ["angle", "area"])
+def test_vertex_normals_of_a_soup_are_its_facet_normals(weighting):
+    import distortions
+
+    V, F = distortions.apply("soup", *analytic.torus(2.0, 0.5, 20, 12), 0.2)
+    facet = thickness.robust(V, F, seed=0, n_tilde=2e4)
+    vertex = thickness.robust(V, F, seed=0, n_tilde=2e4, normals="vertex",
+                              vertex_weighting=weighting)
+    np.testing.assert_array_equal(vertex, facet)
+
+
+def _spy_on_normals(monkeypatch):
+    """Record what robust hands to Algorithm 2 and Algorithm 3."""
+    robust_module = importlib.import_module("thickness.robust")
+    seen = {}
+    real_points, real_distance = robust_module.half_diameter_points, robust_module.robust_distance
+
+    def points(caster, P, N, facets, **kwargs):
+        seen.update(P=P.copy(), N=N.copy(), facets=facets.copy())
+        return real_points(caster, P, N, facets, **kwargs)
+
+    def distance(caster, D, Q, N, facets, k, d_max, progress=None):
+        seen.update(D=len(D), Q=Q.copy(), NQ=N.copy(), query_facets=facets.copy())
+        return real_distance(caster, D, Q, N, facets, k, d_max, progress)
+
+    monkeypatch.setattr(robust_module, "half_diameter_points", points)
+    monkeypatch.setattr(robust_module, "robust_distance", distance)
+    return seen
+
+
+def _barycentric(V, F, P, facets):
+    corners = V[F[facets]]
+    edges = np.stack([corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]], axis=2)
+    # normal equations of the 3 x 2 system edges @ uv = P - corner 0
+    uv = np.linalg.solve(np.einsum("nji,njk->nik", edges, edges),
+                         np.einsum("nji,nj->ni", edges, P - corners[:, 0])[:, :, None])[:, :, 0]
+    return np.column_stack([1.0 - uv.sum(axis=1), uv])
+
+
+@pytest.mark.parametrize("weighting", ["angle", "area"])
+def test_the_vertex_normal_of_each_point_is_its_cone_axis_and_its_front_test(monkeypatch,
+                                                                             weighting):
+    from thickness.facet_frames import facet_frames
+    from thickness.point_normals import point_normals
+
+    V, F = analytic.ellipsoid(0.5, 0.8, 1.0, n_lon=12, n_lat=10)
+    seen = _spy_on_normals(monkeypatch)
+    _, info = thickness.robust(V, F, seed=0, n_tilde=2e3, normals="vertex",
+                               vertex_weighting=weighting, return_info=True)
+    inward = facet_frames(V, F, analytic.bounding_box_diagonal(V))[1]
+    n = info["n"]
+    assert len(seen["P"]) == n + len(F)  # samples then the queries (the centroids)
+    expected, _ = point_normals(V, F, inward, seen["facets"],
+                                _barycentric(V, F, seen["P"], seen["facets"]), weighting)
+    np.testing.assert_allclose(seen["N"], expected, atol=1e-12)
+    np.testing.assert_array_equal(seen["NQ"], seen["N"][n:])
+    np.testing.assert_array_equal(seen["Q"], seen["P"][n:])
+    # really not the facet normals: the coarse ellipsoid's differ by up to some degrees
+    assert np.abs(seen["N"] - inward[seen["facets"]]).max() > 0.05
+    thickness.robust(V, F, seed=0, n_tilde=2e3)
+    np.testing.assert_array_equal(seen["N"], inward[seen["facets"]])
+
+
+def test_given_queries_take_the_vertex_normal_at_their_point(monkeypatch):
+    from thickness.facet_frames import facet_frames
+    from thickness.point_normals import point_normals
+
+    V, F = analytic.torus(2.0, 0.5, 12, 8)
+    rng = np.random.default_rng(5)
+    facets = rng.integers(0, len(F), 40)
+    weights = rng.dirichlet(np.ones(3), size=40)
+    points = np.einsum("ij,ijk->ik", weights, V[F[facets]])
+    seen = _spy_on_normals(monkeypatch)
+    thickness.robust(V, F, queries=(points, facets), seed=0, n_tilde=2e3, normals="vertex")
+    inward = facet_frames(V, F, analytic.bounding_box_diagonal(V))[1]
+    expected, _ = point_normals(V, F, inward, facets, weights, "angle")
+    np.testing.assert_allclose(seen["NQ"], expected, atol=1e-12)
+
+
+def test_cancelling_vertex_normals_fall_back_to_the_facet_normal(monkeypatch):
+    # a flap of two back-to-back facets inside a sphere: its vertex normals sum to zero
+    V, F = analytic.sphere(1.0, 12, 10)
+    m = len(V)
+    V = np.vstack([V, [[0.1, 0.0, 0.0], [0.4, 0.0, 0.0], [0.1, 0.3, 0.0]]])
+    F = np.vstack([F, [[m, m + 1, m + 2], [m, m + 2, m + 1]]])
+    seen = _spy_on_normals(monkeypatch)
+    _, info = thickness.robust(V, F, seed=0, n_tilde=1e4, normals="vertex", return_info=True)
+    on_flap = seen["facets"] >= len(F) - 2
+    assert info["normal_fallbacks"] == np.count_nonzero(on_flap) > 2
+    from thickness.facet_frames import facet_frames
+
+    inward = facet_frames(V, F, analytic.bounding_box_diagonal(V))[1]
+    np.testing.assert_array_equal(seen["N"][on_flap], inward[seen["facets"][on_flap]])
+
+
+def test_queries_left_out_of_the_cloud(monkeypatch):
+    V, F = analytic.sphere(1.0, 12, 10)
+    seen = _spy_on_normals(monkeypatch)
+    inside, info_in = thickness.robust(V, F, seed=0, n_tilde=1e4, return_info=True)
+    assert len(seen["P"]) == info_in["n"] + len(F)
+    outside, info = thickness.robust(V, F, seed=0, n_tilde=1e4, queries_in_cloud=False,
+                                     return_info=True)
+    assert len(seen["P"]) == info["n"] and seen["D"] == info["points"]
+    assert info["points"] == info["n"] - info["no_hit_samples"]
+    assert info["queries_in_cloud"] is False and info["queries"] == len(F)
+    assert info["n"] == info_in["n"] and info["k"] == info_in["k"]
+    assert info["rays"] < info_in["rays"]
+    assert not np.allclose(outside, inside, rtol=1e-6)
+    # both clouds are the sphere's centre region: t stays in the same few percent
+    assert abs(np.median(outside) / np.median(inside) - 1.0) < 0.02
+
+
+@pytest.fixture(scope="module")
+def torus_with_vertex_normals():
+    V, F = analytic.torus(2.0, 0.5, 24, 16)
+    return V, F, thickness.robust(V, F, seed=3, n_tilde=2e4, normals="vertex")
+
+
+@pytest.mark.parametrize("alpha", [1e-3, 1e3])
+def test_scaling_with_vertex_normals_scales_every_facet(torus_with_vertex_normals, alpha):
+    V, F, reference = torus_with_vertex_normals
+    scaled = thickness.robust(V * alpha, F, seed=3, n_tilde=2e4, normals="vertex")
+    np.testing.assert_allclose(scaled, alpha * reference, rtol=1e-9)
+
+
+def test_the_defaults_are_facet_normals_with_the_queries_in_the_cloud():
+    V, F = analytic.torus(2.0, 0.5, 12, 8)
+    default, info = thickness.robust(V, F, seed=0, n_tilde=2e3, return_info=True)
+    # the weighting only matters with vertex normals
+    explicit = thickness.robust(V, F, seed=0, n_tilde=2e3, normals="facet",
+                                vertex_weighting="area", queries_in_cloud=True)
+    np.testing.assert_array_equal(explicit, default)
+    assert info["normals"] == "facet" and info["vertex_weighting"] is None
+    assert info["queries_in_cloud"] is True and info["normal_fallbacks"] == 0
+
+
+@pytest.mark.parametrize(
+    "option, message",
+    [
+        ({"normals": "x"}, "normals must be 'facet' or 'vertex', got 'x'"),
+        ({"normals": None}, "normals must be 'facet' or 'vertex', got None"),
+        ({"vertex_weighting": "uniform"}, "vertex_weighting must be 'angle' or 'area', got"),
+        ({"vertex_weighting": ["angle"]}, "vertex_weighting must be 'angle' or 'area', got"),
+        ({"queries_in_cloud": 1}, "queries_in_cloud must be True or False, got 1"),
+        ({"queries_in_cloud": "no"}, "queries_in_cloud must be True or False, got 'no'"),
+    ],
+)
+def test_bad_normal_and_cloud_options_raise(option, message):
+    V, F = analytic.sphere(1.0, 6, 4)
+    with pytest.raises(ValueError, match=message.replace("(", r"\(").replace("[", r"\[")):
+        thickness.robust(V, F, n_tilde=1e3, **option)

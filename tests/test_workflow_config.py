@@ -23,7 +23,15 @@ def dry_run(tmp_path, text, *extra):
     ("q: four\n", "key q:"),
     ("q: 1\n", "key q:"),
     ("t: {rayz: 5}\n", "key t:"),
-    ("methods: [sdf, tt]\n", "key methods.1:"),
+    ("methods: [sdf, tt]\n", "key methods: unknown method 'tt'"),
+    ("variants: {t_x: {base: t, parameters: {normals: vertx}}}\n",
+     "key variants.t_x.parameters.normals:"),
+    ("variants: {t_x: {base: t, parameters: {rayz: 3}}}\n", "key variants.t_x.parameters"),
+    ("variants: {t: {base: t}}\n", "key variants:"),
+    ("ablation: {variants: [t_nope]}\n", "key ablation.variants: unknown method 't_nope'"),
+    ("ablation: {distortions: {blur: [1]}}\n", "ablation.distortions.blur"),
+    ("robustness_seeds: same\n", "key robustness_seeds:"),
+    ("mesh_families: {organic: [sphere]}\n", "mesh_families.organic"),
     ("distortions: {noise: {levels: [0.1], level: 3}}\n", "key distortions.noise:"),
     ("distortions: {nois: {levels: [0.1]}}\n", "distortions.nois"),
     ("benchmark_meshes: [sphere, spheer]\n", "benchmark_meshes"),
@@ -47,8 +55,13 @@ def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
               if len(line.split()) == 2 and line.split()[1].isdigit()}
     # sphere, torus and 45 of the 81 ellipsoids (3 of them named): the other 36 are mirrored
     assert counts["analytic_mesh"] == 2 + 45
-    assert counts["estimate_reference"] == 2 * (2 + 45)
-    assert counts["estimate_distorted"] == 2 * counts["distort"]
+    # the ablation's two variants of t on the sphere, the torus, the 9 cells of the grid's
+    # diagonal and the other two benchmark meshes (plate, general)
+    assert counts["estimate_reference"] == 2 * (2 + 45) + 2 * 13
+    # floors of delta_SDF, t and the two variants on the 5 benchmark meshes
+    assert counts["estimate_floor"] == 4 * 5
+    # the variants on 4 ablation levels of 5 meshes, less the sphere's 5% simplification
+    assert counts["estimate_distorted"] == 2 * counts["distort"] + 2 * (4 * 5 - 1)
     # simplification of the sphere (1,740 facets) to 5% and 1%, and of the torus to 1%
     assert "skipping simplification at 0.05 on sphere" in out
     assert "skipping simplification at 0.01 on torus" in out
@@ -63,7 +76,8 @@ def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
 ])
 def test_the_whole_grid_is_computed_when_mirroring_is_off_or_inexact(tmp_path, grid, meshes,
                                                                       note):
-    done = dry_run(tmp_path, f"ellipsoid_grid: {grid}\n", "--quiet", "rules")
+    done = dry_run(tmp_path, f"ellipsoid_grid: {grid}\nablation: {{variants: []}}\n", "--quiet",
+                   "rules")
     assert done.returncode == 0, done.stderr[-2000:]
     assert ("not mirroring the ellipsoid grid" in done.stderr) == note
     counts = {line.split()[0]: int(line.split()[1]) for line in done.stdout.splitlines()

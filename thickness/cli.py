@@ -49,6 +49,14 @@ def build_parser():
     t.add_argument("--tau", type=float, default=0.8, help="variation threshold (0.8)")
     t.add_argument("--iterations", type=int, default=10, help="rounds after the first (10)")
     t.add_argument("--d-max", type=float, default=0.2, help="search bound / bbox diagonal (0.2)")
+    # no argparse choices: a bad value gets the one-line error of every other option
+    t.add_argument("--normals", default="facet", metavar="{facet,vertex}",
+                   help="inward normal of samples and queries: the facet's, or interpolated "
+                   "vertex normals (facet)")
+    t.add_argument("--vertex-weighting", default="angle", metavar="{angle,area}",
+                   help="weighting of the facet normals into vertex normals (angle)")
+    t.add_argument("--no-queries-in-cloud", dest="queries_in_cloud", action="store_false",
+                   help="leave the query points out of the half-diameter cloud D")
     s = parser.add_argument_group("delta_SDF parameters, Table 3 defaults")
     s.add_argument("--sdf-rays", type=int, default=30, help="rays per facet (30)")
     s.add_argument("--sdf-cone-angle", type=float, default=60.0, help="half-opening, degrees (60)")
@@ -73,6 +81,12 @@ def _run(args):
         raise ValueError(f"--out must end in .npy or .csv, got {args.out.name}")
     if args.colored is not None and args.colored.suffix.lower() != ".ply":
         raise ValueError(f"--colored must end in .ply, got {args.colored.name}")
+    if args.normals not in ("facet", "vertex"):
+        raise ValueError(f"--normals must be 'facet' or 'vertex', got {args.normals!r}")
+    if args.vertex_weighting not in ("angle", "area"):
+        raise ValueError(
+            f"--vertex-weighting must be 'angle' or 'area', got {args.vertex_weighting!r}"
+        )
     if args.threads is not None:
         if args.threads < 1:
             raise ValueError(f"--threads must be at least 1, got {args.threads}")
@@ -112,6 +126,8 @@ def _estimate(method, V, F, args):
             "n_tilde": args.n_tilde, "m": args.m, "k": args.k, "k_over_n": args.k_over_n,
             "rays": args.t_rays, "cone_angle": args.t_cone_angle, "step": args.step,
             "tau": args.tau, "iterations": args.iterations, "d_max": args.d_max,
+            "normals": args.normals, "vertex_weighting": args.vertex_weighting,
+            "queries_in_cloud": args.queries_in_cloud,
         }
     else:
         parameters = {

@@ -2,18 +2,31 @@
 # (Functions and lists only; the rules are in rules.smk.) Only COMPUTED meshes have runs: a
 # mirrored ellipsoid-grid cell's table rows read its twin's.
 
-REFERENCE_RUNS = expand("results/runs/{mesh}/reference/{method}.npy", mesh=COMPUTED, method=METHODS)
-DISTORTED_RUNS = [f"results/runs/{m}/{d}/{l}/{method}.npy"
-                  for m, d, l in DISTORTED for method in METHODS]
+#: The distortion whose runs measure equivariance (t(aS) = a t(S) with the same seed), so its
+#: runs always share the reference's seeds.
+SCALING = "scaling"
 
 
 def estimator_parameters(wildcards):
-    """The config's Table 3 settings of the job's method."""
-    return dict(config[wildcards.method])
+    """The job's method's settings: the config's Table 3 block, with a variant's overrides."""
+    return METHOD_CATALOG[wildcards.method]["parameters"]
+
+
+def estimator_base(wildcards):
+    """The estimator behind the job's method (a variant's base)."""
+    return METHOD_CATALOG[wildcards.method]["base"]
+
+
+def distorted_first_seed(wildcards):
+    """Seed of the first run on a distorted mesh: q (independent of the reference's 0..q-1)
+    under the paper's protocol, 0 with robustness_seeds: shared or for the scaling test."""
+    if config["robustness_seeds"] == "shared" or wildcards.distortion == SCALING:
+        return 0
+    return config["q"]
 
 
 def held_ratio_input(wildcards):
-    """t on a distorted mesh reads k/n from the reference's t info (Section 5.3)."""
-    if wildcards.method != "t":
+    """t (and its variants) on a distorted mesh read k/n from the reference's info (Section 5.3)."""
+    if METHOD_CATALOG[wildcards.method]["base"] != "t":
         return {}
-    return {"reference_info": f"results/runs/{wildcards.mesh}/reference/t.json"}
+    return {"reference_info": f"results/runs/{wildcards.mesh}/reference/{wildcards.method}.json"}

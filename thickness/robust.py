@@ -8,6 +8,7 @@ from tqdm import tqdm
 from .check_input import check_count, check_input, check_range
 from .facet_frames import facet_frames
 from .half_diameter_points import half_diameter_points
+from .point_normals import WEIGHTINGS, point_normals
 from .ray_caster import RayCaster
 from .robust_distance import robust_distance
 
@@ -27,6 +28,9 @@ def robust(
     tau=0.8,
     iterations=10,
     d_max=0.2,
+    normals="facet",
+    vertex_weighting="angle",
+    queries_in_cloud=True,
     seed=0,
     return_info=False,
     progress=False,
@@ -34,9 +38,10 @@ def robust(
     """Robust thickness ``t`` at every query point, as a radius.
 
     ``n = round(n_tilde A / b^2)`` points are sampled uniformly on the surface and the query
-    points are added to them; each is cast an adaptive cone (Algorithm 2) and projected
-    inwards by half its diameter into the cloud ``D``; ``t(q)`` is the root mean square
-    distance from ``q`` to its ``k`` nearest visible points of ``D`` (Algorithm 3).
+    points are added to them (unless ``queries_in_cloud`` is False); each is cast an adaptive
+    cone (Algorithm 2) and projected inwards by half its diameter into the cloud ``D``;
+    ``t(q)`` is the root mean square distance from ``q`` to its ``k`` nearest visible points
+    of ``D`` (Algorithm 3).
 
     Parameters
     ----------
@@ -62,6 +67,18 @@ def robust(
         Rounds after the first, at most.
     d_max : float
         Search bound as a fraction of the bounding-box diagonal.
+    normals : {"facet", "vertex"}
+        The inward normal at every sample and query: its facet's (the default), or the
+        barycentric interpolation of the facet's three vertex normals, renormalised (see
+        :func:`thickness.point_normals.point_normals`). It is the cone axis, the direction
+        of the half-diameter projection and, at a query, the normal of the front test.
+    vertex_weighting : {"angle", "area"}
+        How the facet normals around a vertex are weighted into its normal, with
+        ``normals="vertex"``.
+    queries_in_cloud : bool
+        Add the query points to the samples (Section 4.1.1), so ``|D| = n + nq`` less the
+        samples that hit nothing. False leaves them out: only the ``n`` samples are cast and
+        projected, and a query may then see no point of ``D``.
     seed : int or numpy.random.Generator
     return_info : bool
         Also return a dict of counts and timings.
@@ -74,8 +91,12 @@ def robust(
         NaN on degenerate facets (default queries) and where no point is visible.
     info : dict, only if ``return_info``
         ``n``, ``k``, ``points`` (``|D|``), ``queries``, ``rays`` (total cast, visibility
-        included), ``occlusion_rays`` (the visibility queries among them), ``seconds``, ``seconds_casting``, ``degenerate``, ``no_hit_samples``,
-        ``no_visible_queries``.
+        included), ``occlusion_rays`` (the visibility queries among them), ``seconds``,
+        ``seconds_casting``, ``degenerate``, ``no_hit_samples`` (among the points cast),
+        ``no_visible_queries``, ``normals``, ``vertex_weighting``, ``queries_in_cloud``,
+        ``normal_fallbacks`` (samples and queries given their facet normal because the
+        interpolated one vanished or did not point into the facet's inner side; 0 with facet
+        normals).
     """
     began = time.perf_counter()
     V, F = check_input(V, F)
@@ -93,6 +114,12 @@ def robust(
         check_count("k", k, 1)
     if k_over_n is not None:
         check_range("k_over_n", k_over_n, 0.0, np.inf, low_open=True)
+    if not isinstance(normals, str) or normals not in ("facet", "vertex"):
+        raise ValueError(f"normals must be 'facet' or 'vertex', got {normals!r}")
+    if not isinstance(vertex_weighting, str) or vertex_weighting not in WEIGHTINGS:
+        raise ValueError(f"vertex_weighting must be 'angle' or 'area', got {vertex_weighting!r}")
+    if not isinstance(queries_in_cloud, (bool, np.bool_)):
+        raise ValueError(f"queries_in_cloud must be True or False, got {queries_in_cloud!r}")
     rng = np.random.default_rng(seed)
 
     with RayCaster(V, F) as caster:
@@ -111,12 +138,35 @@ def robust(
             :, None
         ] * (corners[:, 2] - corners[:, 0])
 
-        all_points = np.vstack([samples, query_points])
-        all_facets = np.concatenate([sample_facets, query_facets])
+        if normals == "facet":
+            sample_normals, query_normals = inward[sample_facets], inward[query_facets]
+            fallbacks = 0
+        else:
+            # a sample is c0 + u (c1 - c0) + v (c2 - c0): corner weights (1 - u - v, u, v);
+            # nothing is drawn here, so the rays draw what they draw with facet normals
+            sample_normals, sample_fallback = point_normals(
+                V, F, inward, sample_facets, np.column_stack([1.0 - u - v, u, v]),
+                vertex_weighting,
+            )
+            if default_queries:  # the centroids, exactly
+                query_weights = np.full((len(query_facets), 3), 1.0 / 3.0)
+            else:
+                query_weights = _barycentric(V, F, query_points, query_facets)
+            query_normals, query_fallback = point_normals(
+                V, F, inward, query_facets, query_weights, vertex_weighting
+            )
+            fallbacks = int(np.count_nonzero(sample_fallback) + np.count_nonzero(query_fallback))
+
+        if queries_in_cloud:
+            all_points = np.vstack([samples, query_points])
+            all_facets = np.concatenate([sample_facets, query_facets])
+            all_normals = np.vstack([sample_normals, query_normals])
+        else:
+            all_points, all_facets, all_normals = samples, sample_facets, sample_normals
         D, _ = half_diameter_points(
             caster,
             all_points,
-            inward[all_facets],
+            all_normals,
             all_facets,
             rays=rays,
             cone_angle=cone_angle,
@@ -134,7 +184,7 @@ def robust(
 
         bar = tqdm(total=len(query_points), desc="t: queries", unit="q", disable=not progress)
         values, visible = robust_distance(
-            caster, D, query_points, inward[query_facets], query_facets, k, d_max * b,
+            caster, D, query_points, query_normals, query_facets, k, d_max * b,
             progress=bar.update,
         )
         bar.close()
@@ -160,6 +210,10 @@ def robust(
         "degenerate": int(np.count_nonzero(degenerate)),
         "no_hit_samples": int(np.count_nonzero(~has_point)),
         "no_visible_queries": int(np.count_nonzero(visible == 0)),
+        "normals": normals,
+        "vertex_weighting": vertex_weighting if normals == "vertex" else None,
+        "queries_in_cloud": bool(queries_in_cloud),
+        "normal_fallbacks": fallbacks,
     }
 
 
@@ -183,3 +237,21 @@ def _queries(queries, centroids, degenerate, nf):
     if np.any(degenerate[facets]):
         raise ValueError("some query points lie on degenerate (zero-area) facets")
     return points, facets.astype(np.int64), False
+
+
+def _barycentric(V, F, points, facets):
+    """Barycentric weights of each point's projection on its facet, clipped into the facet.
+
+    Clipping keeps the interpolated normal a convex combination of the facet's vertex
+    normals for a query a rounding error (or more) off its facet.
+    """
+    corners = V[F[facets]]
+    e1, e2 = corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0]
+    r = points - corners[:, 0]
+    a, c, e = (np.einsum("ij,ij->i", x, y) for x, y in ((e1, e1), (e1, e2), (e2, e2)))
+    f, g = np.einsum("ij,ij->i", r, e1), np.einsum("ij,ij->i", r, e2)
+    determinant = a * e - c * c  # > 0: degenerate facets are refused as query facets
+    u = (e * f - c * g) / determinant
+    v = (a * g - c * f) / determinant
+    weights = np.clip(np.column_stack([1.0 - u - v, u, v]), 0.0, None)
+    return weights / weights.sum(axis=1, keepdims=True)

@@ -1,7 +1,8 @@
-# Stage 3: the seeded runs. One job = the q runs (seeds 0..q-1) of one method on one mesh,
-# in one process, written as a (q, nf) array and an info JSON. The reference runs of a mesh
-# are computed once and shared by its accuracy, its instability and all its benchmarks
-# (and by the rows of the ellipsoid-grid cell mirrored from it, if any).
+# Stage 3: the seeded runs. One job = the q runs of one method on one mesh, in one process,
+# written as a (q, nf) array and an info JSON. The reference runs (seeds 0..q-1) of a mesh are
+# computed once and shared by its accuracy, its instability and all its benchmarks (and by the
+# rows of the ellipsoid-grid cell mirrored from it, if any). The floor runs are the reference
+# mesh again with seeds q..2q-1: R between the two is each estimator's own noise floor.
 
 include: "common.smk"
 
@@ -14,13 +15,37 @@ rule estimate_reference:
         info="results/runs/{mesh}/reference/{method}.json",
     params:
         q=config["q"],
+        base=estimator_base,
         parameters=estimator_parameters,
+        first_seed=0,
         code=CODE["thickness"],
     threads: config["estimate_threads"]
     log:
         "results/logs/estimate/{mesh}/reference/{method}.log",
     benchmark:
         "results/benchmarks/{mesh}/reference/{method}.tsv"
+    script:
+        "estimate_runs.py"
+
+
+rule estimate_floor:
+    input:
+        unpack(held_ratio_input),
+        mesh="results/meshes/{mesh}/reference.ply",
+    output:
+        runs="results/runs/{mesh}/floor/{method}.npy",
+        info="results/runs/{mesh}/floor/{method}.json",
+    params:
+        q=config["q"],
+        base=estimator_base,
+        parameters=estimator_parameters,
+        first_seed=config["q"],
+        code=CODE["thickness"],
+    threads: config["estimate_threads"]
+    log:
+        "results/logs/estimate/{mesh}/floor/{method}.log",
+    benchmark:
+        "results/benchmarks/{mesh}/floor/{method}.tsv"
     script:
         "estimate_runs.py"
 
@@ -34,7 +59,9 @@ rule estimate_distorted:
         info="results/runs/{mesh}/{distortion}/{level}/{method}.json",
     params:
         q=config["q"],
+        base=estimator_base,
         parameters=estimator_parameters,
+        first_seed=distorted_first_seed,
         code=CODE["thickness"],
     threads: config["estimate_threads"]
     log:

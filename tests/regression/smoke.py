@@ -8,7 +8,7 @@ from pathlib import Path
 import pandas as pd
 
 REPO = Path(__file__).resolve().parents[2]
-TABLES = ("accuracy", "instability", "robustness", "scaling")
+TABLES = ("accuracy", "instability", "robustness", "scaling", "ablation")
 
 
 def run_smoke_tables(directory, cores=2):
@@ -32,9 +32,21 @@ def global_figures(tables):
         frame = pd.read_csv(tables / f"{name}.csv")
         frame["level"] = frame["level"].map(lambda x: "" if pd.isna(x) else f"{x:g}")
         frame["case"] = frame["mesh"] + "/" + frame["distortion"] + "/" + frame["level"]
-        wide = frame.pivot(index="case", columns="method", values=column)
-        wide.columns = [f"{name}_{method}" for method in wide.columns]
-        parts.append(wide)
+        parts.append(_wide(frame, name, column))
+    ablation = pd.read_csv(tables / "ablation.csv")
+    ablation["level"] = ablation["level"].map(lambda x: "" if pd.isna(x) else f"{x:g}")
+    # the variants' rows; those of the base methods repeat robustness.csv and accuracy.csv
+    ablation = ablation[ablation["method"] != ablation["base"]]
+    ablation["case"] = ("ablation " + ablation["experiment"] + ": " + ablation["mesh"] + "/"
+                        + ablation["distortion"] + "/" + ablation["level"])
+    parts.append(_wide(ablation, "ablation", "value"))
     frame = pd.concat(parts, axis=1)
     frame = frame.reset_index().rename(columns={"index": "case"})
     return frame.sort_values("case", kind="stable").reset_index(drop=True)
+
+
+def _wide(frame, name, column):
+    """One row per case, one column ``{name}_{method}`` per method."""
+    wide = frame.pivot(index="case", columns="method", values=column)
+    wide.columns = [f"{name}_{method}" for method in wide.columns]
+    return wide

@@ -22,6 +22,8 @@ instead of 0.8 for t fails 32 cells (accuracy, instability and robustness of t),
 the perturbed run passes every cell.
 """
 
+import json
+
 import pandas as pd
 import pytest
 
@@ -35,6 +37,10 @@ TOLERANCES = {
     "instability_sdf": {"rtol": 1e-1, "atol": 1e-9},
     "robustness_t": {"rtol": 1e-2, "atol": 1e-7},
     "robustness_sdf": {"rtol": 3e-2, "atol": 1e-7},
+    # The ablation's variants of t (their robustness, floor and accuracy rows): as t's
+    # robustness, the loosest of t's tolerances.
+    "ablation_t_vertex_normals": {"rtol": 1e-2, "atol": 1e-7},
+    "ablation_t_no_queries": {"rtol": 1e-2, "atol": 1e-7},
     # |alpha~ - alpha| / alpha is zero up to rounding: compare in absolute terms.
     "scaling_t": {"rtol": 0.0, "atol": 1e-6},
     "scaling_sdf": {"rtol": 0.0, "atol": 1e-6},
@@ -62,3 +68,23 @@ def test_smoke_mirrored_grid_cells_carry_their_twins_values(smoke_tables):
             twin = table[(table["mesh"] == row["mirror_of"]) & (table["method"] == row["method"])
                          & (table["distortion"] == row["distortion"])]
             assert len(twin) == 1 and twin["value"].iloc[0] == row["value"]
+
+
+def test_smoke_seed_protocol(smoke_tables):
+    """Distorted runs use seeds q..2q-1 (independent), scaling 0..q-1, floors q..2q-1."""
+    runs = smoke_tables.parent / "runs"
+
+    def seeds(path):
+        return json.loads((runs / path).read_text())["seeds"]
+
+    assert seeds("cigar/reference/t.json") == [0, 1]
+    assert seeds("cigar/noise/0.01/t.json") == [2, 3]
+    assert seeds("cigar/noise/0.01/sdf.json") == [2, 3]
+    assert seeds("cigar/pose/90/t.json") == [2, 3]
+    assert seeds("cigar/scaling/1000/t.json") == [0, 1]
+    assert seeds("cigar/floor/t.json") == [2, 3]
+    assert seeds("cigar/floor/t_vertex_normals.json") == [2, 3]
+    robustness = pd.read_csv(smoke_tables / "robustness.csv")
+    floor = robustness[robustness["distortion"] == "floor"]
+    assert set(floor["mesh"]) == {"sphere", "cigar"} and set(floor["method"]) == {"sdf", "t"}
+    assert (floor["value"] > 0).all() and (robustness["seeds"] == "independent").all()
