@@ -94,6 +94,7 @@ properties:
       normals: {enum: [facet, vertex], default: facet, description: "Normal at a sample or query: its facet's (SPEC), or the vertex normals interpolated barycentrically (an ablation)."}
       vertex_weighting: {enum: [angle, area], default: angle, description: Weighting of the vertex normals when normals is vertex.}
       queries_in_cloud: {type: boolean, default: true, description: "Add the query points to the samples (Section 4.1.1); false is an ablation."}
+      bounded_search: {type: boolean, default: true, description: "While a query has seen no point, end its search at max(d_max, l_B) (d_max without an own point) with t NaN; false is the paper's loop literally (README)."}
   estimate_threads:
     type: integer
     minimum: 1

@@ -5,19 +5,25 @@ import numpy as np
 from thickness.tolerances import RAY_EPSILON
 
 
-def robust_distance_sequential(caster, D, Q, N, facets, k, d_max):
+def robust_distance_sequential(caster, D, Q, N, facets, k, d_max, reach=None):
     """Algorithm 3 of the paper, literally: one query, one candidate, one ray at a time.
 
     ``D``, ``Q`` and ``d_max`` are in the mesh's units; the walk runs in local coordinates.
+    With one addition to the paper's loop (see :func:`thickness.robust_distance.robust_distance`):
+    while ``j = 0``, a point at distance ``>= reach[i]`` (mesh units) ends the search of
+    query ``i``; without ``reach``, the paper's loop.
     """
     D_local, Q_local = caster.local(D), caster.local(Q)
     d_max = d_max / caster.diagonal
     t, visible = [], []
-    for q, n, facet in zip(Q_local, N, facets):
+    reach = np.full(len(Q), np.inf) if reach is None else np.asarray(reach) / caster.diagonal
+    for q, n, facet, bound in zip(Q_local, N, facets, reach):
         offsets = D_local - q
         distance = np.sqrt(np.sum(offsets**2, axis=1))
         j, total = 0, 0.0
         for i in np.lexsort((np.arange(len(D_local)), distance)):
+            if j == 0 and distance[i] >= bound:
+                break
             if offsets[i] @ n < 0:
                 continue
             if caster.segments_clear_local(q[None], offsets[i][None], np.array([facet]), False)[0]:

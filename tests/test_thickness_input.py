@@ -49,8 +49,23 @@ def test_degenerate_facets_get_nan_and_are_counted(method):
 def test_an_open_hemisphere_gives_finite_values(method):
     V, F = analytic.sphere(1.0, 24, 16)
     F = F[V[F].mean(axis=1)[:, 2] > 0]
-    values = method(V, F, **FAST[method])
+    # rays from near the pole all leave through the opening: only the literal Algorithm 3
+    # gives those queries a value (their search is not bounded by an own point)
+    unbounded = {"bounded_search": False} if method is thickness.robust else {}
+    values = method(V, F, **FAST[method], **unbounded)
     assert np.all(np.isfinite(values)) and np.all(values > 0)
+
+
+def test_on_an_open_hemisphere_the_bounded_search_leaves_queries_without_own_point_nan():
+    V, F = analytic.sphere(1.0, 24, 16)
+    F = F[V[F].mean(axis=1)[:, 2] > 0]
+    bounded, info = thickness.robust(V, F, n_tilde=5e3, return_info=True)
+    literal = thickness.robust(V, F, n_tilde=5e3, bounded_search=False)
+    nan = np.isnan(bounded)
+    assert nan.sum() == info["no_visible_queries"] > 0
+    # the facets around the pole, whose cones all escape through the opening
+    assert V[F[nan]].mean(axis=1)[:, 2].min() > 0.4
+    np.testing.assert_array_equal(bounded[~nan], literal[~nan])
 
 
 def test_bad_robust_parameters_are_refused():

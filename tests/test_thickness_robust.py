@@ -134,13 +134,17 @@ def test_robust_passes_d_max_as_a_length_in_the_mesh_units(monkeypatch):
     robust_module = importlib.import_module("thickness.robust")  # the package exports the function
     real = robust_module.robust_distance
 
-    def spy(caster, D, Q, N, facets, k, d_max, progress=None):
-        seen["d_max"] = d_max
-        return real(caster, D, Q, N, facets, k, d_max, progress)
+    def spy(caster, D, Q, N, facets, k, d_max, reach=None, progress=None):
+        seen["d_max"], seen["reach"] = d_max, reach
+        return real(caster, D, Q, N, facets, k, d_max, reach, progress)
 
     monkeypatch.setattr(robust_module, "robust_distance", spy)
     thickness.robust(V, F, n_tilde=2e3, d_max=0.15, seed=0)
     assert seen["d_max"] == pytest.approx(0.15 * b, rel=1e-12)
+    # the bounded search reaches at least d_max, and as far as each query's own diameter
+    assert np.all(seen["reach"] >= seen["d_max"]) and np.any(seen["reach"] > seen["d_max"])
+    thickness.robust(V, F, n_tilde=2e3, d_max=0.15, seed=0, bounded_search=False)
+    assert seen["reach"] is None
 
 
 def test_rotation_changes_values_only_within_the_instability():
@@ -215,9 +219,9 @@ def _spy_on_normals(monkeypatch):
         seen.update(P=P.copy(), N=N.copy(), facets=facets.copy())
         return real_points(caster, P, N, facets, **kwargs)
 
-    def distance(caster, D, Q, N, facets, k, d_max, progress=None):
+    def distance(caster, D, Q, N, facets, k, d_max, reach=None, progress=None):
         seen.update(D=len(D), Q=Q.copy(), NQ=N.copy(), query_facets=facets.copy())
-        return real_distance(caster, D, Q, N, facets, k, d_max, progress)
+        return real_distance(caster, D, Q, N, facets, k, d_max, reach, progress)
 
     monkeypatch.setattr(robust_module, "half_diameter_points", points)
     monkeypatch.setattr(robust_module, "robust_distance", distance)

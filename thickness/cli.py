@@ -57,6 +57,9 @@ def build_parser():
                    help="weighting of the facet normals into vertex normals (angle)")
     t.add_argument("--no-queries-in-cloud", dest="queries_in_cloud", action="store_false",
                    help="leave the query points out of the half-diameter cloud D")
+    t.add_argument("--unbounded-search", dest="bounded_search", action="store_false",
+                   help="the paper's Algorithm 3 literally: a query that sees nothing walks "
+                        "all of D (default: it stops at max(d_max, l_B) and is NaN)")
     s = parser.add_argument_group("delta_SDF parameters, Table 3 defaults")
     s.add_argument("--sdf-rays", type=int, default=30, help="rays per facet (30)")
     s.add_argument("--sdf-cone-angle", type=float, default=60.0, help="half-opening, degrees (60)")
@@ -127,7 +130,7 @@ def _estimate(method, V, F, args):
             "rays": args.t_rays, "cone_angle": args.t_cone_angle, "step": args.step,
             "tau": args.tau, "iterations": args.iterations, "d_max": args.d_max,
             "normals": args.normals, "vertex_weighting": args.vertex_weighting,
-            "queries_in_cloud": args.queries_in_cloud,
+            "queries_in_cloud": args.queries_in_cloud, "bounded_search": args.bounded_search,
         }
     else:
         parameters = {

@@ -31,6 +31,7 @@ def robust(
     normals="facet",
     vertex_weighting="angle",
     queries_in_cloud=True,
+    bounded_search=True,
     seed=0,
     return_info=False,
     progress=False,
@@ -79,6 +80,17 @@ def robust(
         Add the query points to the samples (Section 4.1.1), so ``|D| = n + nq`` less the
         samples that hit nothing. False leaves them out: only the ``n`` samples are cast and
         projected, and a query may then see no point of ``D``.
+    bounded_search : bool
+        The paper's Algorithm 3 never stops before the first visible point, which its
+        construction guarantees: the query's own half-diameter point, at ``l_B / 2`` along its
+        normal. Where that fails (no own point because every ray missed, as on a facet folded
+        back onto its neighbour, or an own point hidden behind a self-intersection) the
+        literal loop walks all of ``D``. True (default): while no visible point is counted,
+        the search ends, ``t`` NaN, at the first point farther than ``max(d_max b, l_B)``
+        (``d_max b`` without an own point); every query whose own point is visible keeps the
+        literal value. False: the literal loop (on an open mesh a query whose rays all
+        escape may still see other samples' points). Needs ``queries_in_cloud``; ignored
+        without it.
     seed : int or numpy.random.Generator
     return_info : bool
         Also return a dict of counts and timings.
@@ -93,7 +105,7 @@ def robust(
         ``n``, ``k``, ``points`` (``|D|``), ``queries``, ``rays`` (total cast, visibility
         included), ``occlusion_rays`` (the visibility queries among them), ``seconds``,
         ``seconds_casting``, ``degenerate``, ``no_hit_samples`` (among the points cast),
-        ``no_visible_queries``, ``normals``, ``vertex_weighting``, ``queries_in_cloud``,
+        ``no_visible_queries``, ``normals``, ``vertex_weighting``, ``queries_in_cloud``, ``bounded_search``,
         ``normal_fallbacks`` (samples and queries given their facet normal because the
         interpolated one vanished or did not point into the facet's inner side; 0 with facet
         normals).
@@ -120,6 +132,8 @@ def robust(
         raise ValueError(f"vertex_weighting must be 'angle' or 'area', got {vertex_weighting!r}")
     if not isinstance(queries_in_cloud, (bool, np.bool_)):
         raise ValueError(f"queries_in_cloud must be True or False, got {queries_in_cloud!r}")
+    if not isinstance(bounded_search, (bool, np.bool_)):
+        raise ValueError(f"bounded_search must be True or False, got {bounded_search!r}")
     rng = np.random.default_rng(seed)
 
     with RayCaster(V, F) as caster:
@@ -163,7 +177,7 @@ def robust(
             all_normals = np.vstack([sample_normals, query_normals])
         else:
             all_points, all_facets, all_normals = samples, sample_facets, sample_normals
-        D, _ = half_diameter_points(
+        D, diameter = half_diameter_points(
             caster,
             all_points,
             all_normals,
@@ -182,9 +196,16 @@ def robust(
             k = round(k_over_n * n) if k_over_n is not None else round(n * m / len(F))
         k = min(max(int(k), 1), max(len(D), 1))
 
+        # A query's own half-diameter point lies l_B / 2 along its normal, so a search that
+        # has seen nothing by l_B has met the paper's guarantee failing (no own point, or an
+        # invisible one): it ends there, NaN, instead of walking all of D.
+        reach = None
+        if queries_in_cloud and bounded_search:
+            own = diameter[len(samples):]
+            reach = np.where(np.isfinite(own), np.maximum(d_max * b, own), d_max * b)
         bar = tqdm(total=len(query_points), desc="t: queries", unit="q", disable=not progress)
         values, visible = robust_distance(
-            caster, D, query_points, query_normals, query_facets, k, d_max * b,
+            caster, D, query_points, query_normals, query_facets, k, d_max * b, reach=reach,
             progress=bar.update,
         )
         bar.close()
@@ -213,6 +234,7 @@ def robust(
         "normals": normals,
         "vertex_weighting": vertex_weighting if normals == "vertex" else None,
         "queries_in_cloud": bool(queries_in_cloud),
+        "bounded_search": bool(bounded_search and queries_in_cloud),
         "normal_fallbacks": fallbacks,
     }
 

@@ -7,17 +7,27 @@ from scipy.spatial import cKDTree
 _PAIRS_PER_CHUNK = 1_000_000
 
 
-def robust_distance(caster, D, Q, N, facets, k, d_max, progress=None):
+def robust_distance(caster, D, Q, N, facets, k, d_max, reach=None, progress=None):
     """``t(q) = sqrt(sum |q d_i|^2 / j)`` over the ``j <= k`` nearest visible points of ``D``.
 
-    Exactly Algorithm 3, for all queries at once: the points of ``D`` are visited in
-    increasing distance from ``q`` (ties by index), in blocks that double in size; a point
-    behind the query (``(d - q) . n_q < 0``) is skipped; a point is visible when the open
-    segment ``(q, d)`` meets the surface nowhere but on ``q``'s own facet; an invisible point
-    at distance ``>= d_max`` ends the search once a visible point has been counted. The
-    visibility of every front point of a block is tested in one batched call, then each
-    query's scan stops where the sequential loop would. Chunks of queries run on the
-    caster's worker threads.
+    Algorithm 3, for all queries at once: the points of ``D`` are visited in increasing
+    distance from ``q`` (ties by index), in blocks that double in size; a point behind the
+    query (``(d - q) . n_q < 0``) is skipped; a point is visible when the open segment
+    ``(q, d)`` meets the surface nowhere but on ``q``'s own facet; an invisible point at
+    distance ``>= d_max`` ends the search once a visible point has been counted. The
+    visibility of the front points of a block is tested in batched calls, then each query's
+    scan stops where the sequential loop would. Chunks of queries run on the caster's worker
+    threads.
+
+    One bound may be added to the paper's loop, for queries that see nothing: while no
+    visible point has been counted, the first point of ``D`` at distance ``>= reach[q]`` ends
+    the search (``t(q)`` NaN). The paper drops ``d_max`` before the first visible point so
+    that ``t`` stays defined, which its construction guarantees through ``q``'s own
+    half-diameter point, visible, at ``l_B / 2`` along its normal. ``thickness.robust``
+    passes ``reach = max(d_max, l_B)`` (``d_max`` where ``q`` has no own point, every ray
+    having missed): a query whose own point is in ``D`` and visible, or that sees any point
+    closer than ``reach``, gets exactly the value of the unbounded loop; only a query whose
+    guarantee failed ends early, after at most its front points closer than ``reach``.
 
     Parameters
     ----------
@@ -27,7 +37,7 @@ def robust_distance(caster, D, Q, N, facets, k, d_max, progress=None):
     Q : (nq, 3) float
         Query points on the surface.
     N : (nq, 3) float
-        Unit inward normals at the queries.
+        Unit inward normals at the queries (the normals their own samples were cast along).
     facets : (nq,) int
         The facet each query lies on.
     k : int
@@ -35,13 +45,16 @@ def robust_distance(caster, D, Q, N, facets, k, d_max, progress=None):
     d_max : float
         Search bound, a length in the mesh's units like ``D`` and ``Q`` (``thickness.robust``
         passes ``0.2 b``); the scan compares it in the caster's local coordinates.
+    reach : (nq,) float, optional
+        In the mesh's units: where the search of a query that has seen nothing ends. Default:
+        nowhere (the paper's loop, which then walks all of ``D``).
     progress : callable, optional
         Called with the number of queries finished, as chunks finish.
 
     Returns
     -------
     t : (nq,) float64
-        In the mesh's units; NaN where no point of ``D`` is visible.
+        In the mesh's units; NaN where no point of ``D`` (closer than ``reach``) is visible.
     visible : (nq,) int64
         ``j``, the number of points averaged.
     """
@@ -54,12 +67,18 @@ def robust_distance(caster, D, Q, N, facets, k, d_max, progress=None):
     d_max_local = float(d_max) / caster.diagonal
     N = np.asarray(N, dtype=np.float64)
     facets = np.asarray(facets)
+    bound = np.full(nq, np.inf) if reach is None else np.asarray(reach, np.float64)
+    bound = bound / caster.diagonal
+    if bound.shape != (nq,):
+        raise ValueError(f"reach must hold one length per query, got shape {bound.shape}")
     tree = cKDTree(D)
     rows = max(1, min(_PAIRS_PER_CHUNK // max(1, min(k, nd)), -(-nq // caster.threads)))
     chunks = [np.arange(first, min(nq, first + rows)) for first in range(0, nq, rows)]
 
     def scan(chunk):
-        result = _scan(caster, tree, D, Q[chunk], N[chunk], facets[chunk], k, d_max_local)
+        result = _scan(
+            caster, tree, D, Q[chunk], N[chunk], facets[chunk], k, d_max_local, bound[chunk]
+        )
         if progress is not None:
             progress(len(chunk))
         return result
@@ -71,8 +90,9 @@ def robust_distance(caster, D, Q, N, facets, k, d_max, progress=None):
     return t, visible
 
 
-def _scan(caster, tree, D, Q, N, facets, k, d_max):
-    """Algorithm 3 for one chunk of queries, in the caster's local coordinates (``d_max`` too)."""
+def _scan(caster, tree, D, Q, N, facets, k, d_max, bound):
+    """Algorithm 3 for one chunk of queries, in the caster's local coordinates (``d_max`` and
+    ``bound``, the local reach, too)."""
     nq, nd = len(Q), len(D)
     sums = np.zeros(nq)
     counts = np.zeros(nq, dtype=np.int64)
@@ -89,22 +109,29 @@ def _scan(caster, tree, D, Q, N, facets, k, d_max):
         offset = D[index] - Q[active, None]
         squared = np.einsum("ijk,ijk->ij", offset, offset)
         front = np.einsum("ijk,ik->ij", offset, N[active]) >= 0.0
+
+        # A query that has seen nothing yet stops at its bound unless a point before the
+        # bound turns out visible: test the points beyond it only for those that find one.
+        empty = counts[active] == 0
+        beyond = empty[:, None] & (squared >= bound[active, None] ** 2)
         seen = np.zeros(front.shape, dtype=bool)
-        per_query = front.sum(axis=1)
-        seen[front] = caster.segments_clear_local(
-            np.repeat(Q[active], per_query, axis=0),
-            offset.reshape(-1, 3) if per_query.sum() == front.size else offset[front],
-            np.repeat(facets[active], per_query),
-            split=False,
-        )
-        blocking = front & ~seen & (squared >= d_max**2)
+        tested = front & ~beyond
+        seen[tested] = _clear(caster, Q[active], offset, facets[active], tested)
+        rest = front & beyond & (empty & seen.any(axis=1))[:, None]
+        if rest.any():
+            seen[rest] = _clear(caster, Q[active], offset, facets[active], rest)
+
         before = counts[active, None] + np.cumsum(seen, axis=1) - seen
         reach_k = seen & (before + 1 == k)
-        cut_off = blocking & (before > 0)
+        cut_off = front & ~seen & (squared >= d_max**2) & (before > 0)
+        unseen = (before == 0) & (squared >= bound[active, None] ** 2)
         width = end - start
-        stop = np.minimum(
-            np.where(reach_k.any(axis=1), reach_k.argmax(axis=1) + 1, width + 1),
-            np.where(cut_off.any(axis=1), cut_off.argmax(axis=1), width + 1),
+        stop = np.minimum.reduce(
+            [
+                np.where(reach_k.any(axis=1), reach_k.argmax(axis=1) + 1, width + 1),
+                np.where(cut_off.any(axis=1), cut_off.argmax(axis=1), width + 1),
+                np.where(unseen.any(axis=1), unseen.argmax(axis=1), width + 1),
+            ]
         )
         taken = seen & (np.arange(width)[None, :] < stop[:, None])
         sums[active] += np.sum(np.where(taken, squared, 0.0), axis=1)
@@ -112,6 +139,17 @@ def _scan(caster, tree, D, Q, N, facets, k, d_max):
         active = active[stop > width]
         start, size = end, 2 * size
     return sums, counts
+
+
+def _clear(caster, Q, offset, facets, tested):
+    """Whether each segment ``(q_i, q_i + offset[i, j])`` with ``tested[i, j]`` is clear."""
+    per_query = tested.sum(axis=1)
+    return caster.segments_clear_local(
+        np.repeat(Q, per_query, axis=0),
+        offset.reshape(-1, 3) if per_query.sum() == tested.size else offset[tested],
+        np.repeat(facets, per_query),
+        split=False,
+    )
 
 
 def _order_ties_by_index(distance, index):
