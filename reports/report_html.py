@@ -13,7 +13,7 @@ import yaml
 
 from analytic import atomic_output
 from analytic.workflow_step import run_step
-from metrics.summary_table import (
+from metrics.paper_reference import (
     Families,
     benchmark_rows,
     floor_rows,

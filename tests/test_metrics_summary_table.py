@@ -11,7 +11,8 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from metrics.summary_table import COLUMNS, Families, summary_table
+from metrics.paper_reference import Families
+from metrics.summary_table import COLUMNS, summary_table
 
 VARIANT = "t_vertex_normals"
 LEAK = 9.0  # every variant value: 900% anywhere in the summary means it leaked
@@ -308,3 +309,13 @@ def test_families_group_the_u_part_by_name_or_source(tmp_path):
     assert families.group("u") == "organic"  # the U's name alone does not make a family
     assert families.group("gear") == "mechanical"
     assert families.family("sphere") == "analytic" and families.family("unknown") == "real"
+
+
+def test_a_config_without_the_ellipsoid_grid_writes_empty_grid_rows(tmp_path):
+    # the real-mesh subset has no grid: its rows must be empty, not a crash
+    p = write_tables(tmp_path)
+    summary = summary_table(p["accuracy"], p["instability"], p["robustness"], p["scaling"],
+                            p["typical"], {}, "quad_remeshing", tmp_path / "s.csv",
+                            meshes=p["meshes"])
+    grid = summary[summary["quantity"].str.startswith("ellipsoid grid")]
+    assert len(grid) and grid["ours"].isna().all()

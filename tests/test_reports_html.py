@@ -12,7 +12,8 @@ import pandas as pd
 import pytest
 from test_metrics_summary_table import GRID, write_tables
 
-from metrics.summary_table import Families, summary_table
+from metrics.paper_reference import Families
+from metrics.summary_table import summary_table
 from reports.report_html import report_html, robustness_claims
 
 

@@ -5,10 +5,10 @@ import importlib
 import numpy as np
 import pytest
 import trimesh
+from generated_shapes import l_bracket
 
 import analytic
 import thickness
-from generated_shapes import l_bracket
 
 SEEDS = range(4)
 
@@ -349,3 +349,14 @@ def test_bad_normal_and_cloud_options_raise(option, message):
     V, F = analytic.sphere(1.0, 6, 4)
     with pytest.raises(ValueError, match=message.replace("(", r"\(").replace("[", r"\[")):
         thickness.robust(V, F, n_tilde=1e3, **option)
+
+
+def test_a_segment_grazing_its_own_facet_is_not_declared_clear(shared_meshes):
+    # Lion pose 2, seed 0: facet 1874 (a sliver folded onto its neighbour) has no point of
+    # its own. The literal Algorithm 3 found one "visible" point 0.33 b away through a
+    # segment 0.06 degrees above the facet that crosses facet 293: after 4 own-facet re-casts
+    # the ray caster gave up and called it clear (t = 0.658). With enough re-casts it is
+    # occluded and the facet sees nothing.
+    V, F = analytic.load_mesh(shared_meshes / "lion_pose2.obj")
+    t, info = thickness.robust(V, F, seed=0, bounded_search=False, return_info=True)
+    assert np.isnan(t[1874]) and info["no_visible_queries"] == 1

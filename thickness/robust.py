@@ -130,10 +130,10 @@ def robust(
         raise ValueError(f"normals must be 'facet' or 'vertex', got {normals!r}")
     if not isinstance(vertex_weighting, str) or vertex_weighting not in WEIGHTINGS:
         raise ValueError(f"vertex_weighting must be 'angle' or 'area', got {vertex_weighting!r}")
-    if not isinstance(queries_in_cloud, (bool, np.bool_)):
-        raise ValueError(f"queries_in_cloud must be True or False, got {queries_in_cloud!r}")
-    if not isinstance(bounded_search, (bool, np.bool_)):
-        raise ValueError(f"bounded_search must be True or False, got {bounded_search!r}")
+    # ValueError, as for every bad parameter: the entry points turn it into one line
+    for name, flag in (("queries_in_cloud", queries_in_cloud), ("bounded_search", bounded_search)):
+        if not isinstance(flag, (bool, np.bool_)):
+            raise ValueError(f"{name} must be True or False, got {flag!r}")  # noqa: TRY004
     rng = np.random.default_rng(seed)
 
     with RayCaster(V, F) as caster:

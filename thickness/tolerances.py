@@ -8,7 +8,11 @@ DEGENERATE_AREA = 1e-14
 
 #: How many times a ray that hit its own facet (a float32 rounding artefact) is cast again
 #: from just past that hit before the hit is accepted as a miss of the rest of the surface.
-MAX_RECASTS = 4
+#: A ray grazing its own facet advances only a little per re-cast: with 4, segments of the
+#: lion's poses that cross another facet were declared clear (t, seed 0, moved on 39 facets
+#: of lion_pose0 between 4 and 64 re-casts, on none of lion_pose0 or lion_pose2 between 64
+#: and 1000); re-casts are rare, so the larger bound costs nothing measurable.
+MAX_RECASTS = 64
 
 #: Below this cosine between a ray and the plane normal of the facet it hits, the distance
 #: to that plane is ill-conditioned, and Embree's own (float32) hit distance is used instead.
