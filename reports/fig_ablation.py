@@ -57,6 +57,11 @@ def fig_ablation(table, png, pdf):
             levels = part["level"].to_numpy()
             if levels.size and levels.min() > 0 and levels.max() / levels.min() > 20:
                 axis.set_xscale("log")
+            if len(set(levels)) == 1:  # one level: one tick, not a crowded linear axis
+                axis.set_xticks([levels[0]], [f"{levels[0]:g}"])
+            if not len(part):
+                axis.text(0.5, 0.5, "no level on this mesh\n(see skipped.csv)", ha="center",
+                          va="center", transform=axis.transAxes, color="0.4")
             if len(part) and (part["value"] > 0).all():
                 axis.set_yscale("log")
             axis.set_title(f"{mesh}: {kind}", fontsize=10)
