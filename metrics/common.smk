@@ -16,11 +16,8 @@ def _runs(mesh, distortion, level, method):
 
 
 def _seeds(distortion):
-    """The seed protocol of a robustness row (thickness/common.smk distorted_first_seed)."""
-    if distortion == FLOOR:
-        return "independent"
-    return "shared" if config["robustness_seeds"] == "shared" or distortion == SCALING \
-        else "independent"
+    """The seed protocol of a robustness row: a floor's second seed set is always q..2q-1."""
+    return "independent" if distortion == FLOOR else seed_protocol(distortion)
 
 
 def _robustness_rows(triples, methods):

@@ -18,7 +18,7 @@ def local_error(reference, distorted, mapping=None):
     return robustness(np.load(reference), np.load(distorted), m).local
 
 
-def floors(robustness_table):
+def floor_by_mesh(robustness_table):
     """``{(mesh, method): R}`` of the floor rows of a robustness table (a pandas frame).
 
     The floor is R between two independent seed sets of the undistorted mesh: what the

@@ -4,7 +4,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from reports._data import floors, local_error, positive
+from reports._data import floor_by_mesh, local_error, positive
 from reports.style import ERROR_UNIT, MARKERS, METHOD_COLOR, METHOD_LABEL, figure_step, save_figure
 
 
@@ -25,7 +25,7 @@ def fig11_pose(table, poses, png, pdf):
     png, pdf : str or Path
     """
     everything = pd.read_csv(table)
-    floor = floors(everything)
+    floor = floor_by_mesh(everything)
     data = everything[everything["distortion"].isin(["pose", "pose_set"])]
     pivot = data.pivot_table(index=["mesh", "distortion", "level"], columns="method",
                              values="value") * 100

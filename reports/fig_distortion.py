@@ -8,7 +8,7 @@ from matplotlib.colors import LogNorm
 
 import distortions
 from analytic.read_ply import read_ply
-from reports._data import floors, local_error, positive
+from reports._data import floor_by_mesh, local_error, positive
 from reports.render import draw_mesh
 from reports.style import (
     ERROR_CMAP,
@@ -46,7 +46,7 @@ def fig_distortion(title, distortion, table, closeup, png, pdf, colored):
         PLY of panel (c), for MeshLab.
     """
     everything = pd.read_csv(table)
-    floor = floors(everything)
+    floor = floor_by_mesh(everything)
     data = everything[everything["distortion"] == distortion]
     figure = plt.figure(figsize=(17, 5.3))
     a = figure.add_subplot(1, 3, 1)

@@ -17,12 +17,17 @@ def estimator_base(wildcards):
     return METHOD_CATALOG[wildcards.method]["base"]
 
 
+def seed_protocol(distortion):
+    """"shared" when a distortion's runs reuse the reference's seeds 0..q-1 (robustness_seeds:
+    shared, or the scaling test), else "independent" (seeds q..2q-1, the paper's protocol)."""
+    if config["robustness_seeds"] == "shared" or distortion == SCALING:
+        return "shared"
+    return "independent"
+
+
 def distorted_first_seed(wildcards):
-    """Seed of the first run on a distorted mesh: q (independent of the reference's 0..q-1)
-    under the paper's protocol, 0 with robustness_seeds: shared or for the scaling test."""
-    if config["robustness_seeds"] == "shared" or wildcards.distortion == SCALING:
-        return 0
-    return config["q"]
+    """Seed of the first run on a distorted mesh, by :func:`seed_protocol`."""
+    return 0 if seed_protocol(wildcards.distortion) == "shared" else config["q"]
 
 
 def held_ratio_input(wildcards):

@@ -158,18 +158,18 @@ def robust(
         else:
             # a sample is c0 + u (c1 - c0) + v (c2 - c0): corner weights (1 - u - v, u, v);
             # nothing is drawn here, so the rays draw what they draw with facet normals
-            sample_normals, sample_fallback = point_normals(
-                V, F, inward, sample_facets, np.column_stack([1.0 - u - v, u, v]),
-                vertex_weighting,
-            )
             if default_queries:  # the centroids, exactly
                 query_weights = np.full((len(query_facets), 3), 1.0 / 3.0)
             else:
                 query_weights = _barycentric(V, F, query_points, query_facets)
-            query_normals, query_fallback = point_normals(
-                V, F, inward, query_facets, query_weights, vertex_weighting
+            # one call, so the vertex normals are computed once for samples and queries
+            point_normal, fallback = point_normals(
+                V, F, inward, np.concatenate([sample_facets, query_facets]),
+                np.vstack([np.column_stack([1.0 - u - v, u, v]), query_weights]),
+                vertex_weighting,
             )
-            fallbacks = int(np.count_nonzero(sample_fallback) + np.count_nonzero(query_fallback))
+            sample_normals, query_normals = point_normal[:n], point_normal[n:]
+            fallbacks = int(np.count_nonzero(fallback))
 
         if queries_in_cloud:
             all_points = np.vstack([samples, query_points])
