@@ -26,7 +26,7 @@ def robust_distance_sequential(caster, D, Q, N, facets, k, d_max, reach=None):
                 break
             if offsets[i] @ n < 0:
                 continue
-            if caster.segments_clear_local(q[None], offsets[i][None], np.array([facet]), False)[0]:
+            if caster.segments_clear_local(q[None], offsets[i][None], np.array([facet]))[0]:
                 j += 1
                 total += offsets[i] @ offsets[i]
                 if j == k:
@@ -86,8 +86,8 @@ def segments_clear_by_recasting(caster, origins, offsets, ignore):
     offsets32 = np.asarray(offsets, dtype=np.float32)
     length = np.sqrt(np.einsum("ij,ij->i", offsets32, offsets32))
     directions = offsets32 / length[:, None]
-    start = np.asarray(origins, dtype=np.float32) + np.float32(RAY_EPSILON) * directions
-    occluded = caster._occluded(start, directions, length - np.float32(2.0 * RAY_EPSILON))
+    # without an own facet to skip, the caster's answer is the bare occlusion query
+    occluded = ~caster.segments_clear_local(origins, offsets)
     clear = np.ones(len(origins), dtype=bool)
     suspects = np.flatnonzero(occluded)
     _, facet = caster.first_hit_local(
@@ -95,7 +95,6 @@ def segments_clear_by_recasting(caster, origins, offsets, ignore):
         directions[suspects].astype(np.float64),
         np.asarray(ignore)[suspects],
         length[suspects] - RAY_EPSILON,
-        False,
     )
     clear[suspects] = facet < 0
     return clear

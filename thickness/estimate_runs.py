@@ -77,7 +77,6 @@ def estimate_runs(mesh, runs_out, info_out, *, method, q, parameters, first_seed
         "k_over_n_held": held is not None,
         "rays": [int(i["rays"]) for i in infos],
         "seconds": [float(i["seconds"]) for i in infos],
-        "seconds_casting": [float(i["seconds_casting"]) for i in infos],
         "seconds_job": time.perf_counter() - began,
     }
     for key in infos[0]:

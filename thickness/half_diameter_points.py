@@ -42,26 +42,13 @@ def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, i
     # the normal ray is the same in every round: cast it once, compare it every round
     normal_length, _ = caster.first_hit_local(P_local, N, facets)
 
-    def round_minimum(active, lam, theta):
+    def minimum_length(active, angle):
+        lam, theta = cone_draws(len(active), rays, angle, rng)
         directions = directions_from_draws(
             N[active], (frames[0][active], frames[1][active]), lam, theta
         )
-        length, _ = caster.first_hit_local(
-            np.repeat(P_local[active], rays, axis=0),
-            directions.reshape(-1, 3),
-            np.repeat(facets[active], rays),
-            split=False,
-        )
-        return np.minimum(length.reshape(-1, rays).min(axis=1), normal_length[active])
-
-    def minimum_length(active, angle):
-        # draws in one stream, work in chunks: the result does not depend on the threads
-        lam, theta = cone_draws(len(active), rays, angle, rng)
-        pieces = caster.split(len(active) * rays, rays)
-        parts = caster.map(
-            lambda piece: round_minimum(active[piece], lam[piece], theta[piece]), pieces
-        )
-        return np.concatenate(parts) * caster.diagonal
+        shortest = caster.cone_minimum_local(P_local[active], directions, facets[active])
+        return np.minimum(shortest, normal_length[active]) * caster.diagonal
 
     active = np.arange(len(P))
     diameter = minimum_length(active, cone_angle)

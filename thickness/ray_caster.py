@@ -1,20 +1,19 @@
-"""Batched first-hit and occlusion ray casting with Embree, shared by both estimators."""
+"""First-hit and occlusion ray casting with Embree, shared by both estimators.
+
+The rays run in the compiled core (``thickness/core``, Rust), on its own threads with the
+GIL released; it loads the Embree 4 library of embreex's wheel (``embree_library``).
+"""
 
 import os
-import threading
-import time
-from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
-from embreex import rtcore_scene
-from embreex.mesh_construction import TriangleMesh
 
+from . import _core
+from .embree_library import embree_library
 from .tolerances import GRAZING_COSINE, MAX_RECASTS, OWN_PLANE_CLEARANCE, RAY_EPSILON
 
-#: Below this many rays a batch is not worth splitting between threads.
-_MIN_RAYS_PER_THREAD = 8192
 #: Embree's "no limit" ray length, in the caster's unit-diagonal coordinates.
-_UNLIMITED = 1e30
+UNLIMITED = 1e30
 #: A generous bound on Embree's float32 error in a signed distance to a facet's plane, per
 #: unit of the facet's longest edge: 32 units of float32 rounding (2**-24).
 _FLOAT32_ERROR = 32 * 2.0**-24
@@ -25,8 +24,12 @@ def thread_count():
     return max(1, int(os.environ.get("THICKNESS_THREADS", os.cpu_count() or 1)))
 
 
+def _load_core():
+    _core.load_embree(embree_library())
+
+
 class RayCaster:
-    """First hits and occlusion of rays against one triangle mesh, in batches over threads.
+    """First hits and occlusion of rays against one triangle mesh.
 
     Embree works in float32, so rays are cast in *local* coordinates: centred on the
     bounding box and divided by its diagonal ``b``. The relative precision is then the same
@@ -39,62 +42,72 @@ class RayCaster:
     V : (nv, 3) float
     F : (nf, 3) int
     threads : int, optional
-        Worker threads (embreex releases the GIL while Embree runs). Default:
-        :func:`thread_count`.
+        Worker threads of the core. Default: :func:`thread_count`.
 
     Attributes
     ----------
     diagonal : float
         ``b``, the bounding-box diagonal.
-    rays_cast : int
-        Rays sent to Embree so far, re-casts included.
-    rays_occluded : int
-        How many of them were occlusion (any-hit) queries.
-    seconds_casting : float
-        Thread-seconds spent inside Embree calls so far.
+    core : thickness._core.Caster
+        The compiled caster (``robust_distance`` calls it directly).
+    corners : (nf * 9,) float32
+        The float32 triangles Embree holds, in local coordinates.
     """
 
     def __init__(self, V, F, threads=None):
+        _load_core()
         V = np.asarray(V, dtype=np.float64)
         lower, upper = V.min(axis=0), V.max(axis=0)
         self.centre = 0.5 * (lower + upper)
         self.diagonal = float(np.linalg.norm(upper - lower))
         if not self.diagonal > 0:
             raise ValueError("the mesh has a zero bounding box: all vertices coincide")
-        self._scene = rtcore_scene.EmbreeScene()
         corners = self.local(V)[np.asarray(F)]
-        TriangleMesh(self._scene, np.ascontiguousarray(corners, dtype=np.float32))
         # facet planes in float64: hit distances come from them, not from Embree's float32
         normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
         norm = np.linalg.norm(normal, axis=1, keepdims=True)
-        self._plane_normal = np.divide(normal, norm, out=np.zeros_like(normal), where=norm > 0)
-        self._plane_offset = np.einsum("ij,ij->i", self._plane_normal, corners[:, 0])
+        plane_normal = np.divide(normal, norm, out=np.zeros_like(normal), where=norm > 0)
+        plane_offset = np.einsum("ij,ij->i", plane_normal, corners[:, 0])
         # The planes of the float32 triangles Embree holds, with a corner of each, in float32:
         # enough to tell a ray start's height above its own facet to a few 1e-9 of b.
         corners32 = corners.astype(np.float32)
         edges = corners32.astype(np.float64) - np.roll(corners32, 1, axis=1)
         normal32 = np.cross(edges[:, 1], edges[:, 2])
         norm32 = np.linalg.norm(normal32, axis=1, keepdims=True)
-        self._facet_normal32 = np.divide(
-            normal32, norm32, out=np.zeros_like(normal32), where=norm32 > 0
+        facet_normal32 = np.divide(normal32, norm32, out=np.zeros_like(normal32), where=norm32 > 0)
+        clearance = np.maximum(
+            OWN_PLANE_CLEARANCE * RAY_EPSILON,
+            _FLOAT32_ERROR * np.linalg.norm(edges, axis=2).max(axis=1),
         ).astype(np.float32)
-        self._facet_corner32 = np.ascontiguousarray(corners32[:, 0])
-        self._own_plane_clearance = np.maximum(
-            OWN_PLANE_CLEARANCE * RAY_EPSILON, _FLOAT32_ERROR * np.linalg.norm(edges, axis=2).max(axis=1)
-        ).astype(np.float32)
-        self._own_plane_clearance[norm32[:, 0] == 0] = np.inf
+        clearance[norm32[:, 0] == 0] = np.inf
+        self.corners = np.ascontiguousarray(corners32.reshape(-1))
         self.threads = threads or thread_count()
-        self._pool = ThreadPoolExecutor(self.threads) if self.threads > 1 else None
-        self.rays_cast = 0
-        self.rays_occluded = 0
-        self.seconds_casting = 0.0
-        self._lock = threading.Lock()
+        self.core = _core.Caster(
+            self.corners,
+            np.ascontiguousarray(plane_normal),
+            np.ascontiguousarray(plane_offset),
+            np.ascontiguousarray(facet_normal32, dtype=np.float32),
+            np.ascontiguousarray(corners32[:, 0]),
+            clearance,
+            ray_epsilon=RAY_EPSILON,
+            grazing_cosine=GRAZING_COSINE,
+            max_recasts=MAX_RECASTS,
+            threads=self.threads,
+        )
+
+    @property
+    def rays_cast(self):
+        """Rays sent to Embree so far, re-casts included."""
+        return self.core.rays_cast
+
+    @property
+    def rays_occluded(self):
+        """How many of them were occlusion (any-hit) queries."""
+        return self.core.occlusion_rays
 
     def close(self):
-        """Release the worker threads."""
-        if self._pool is not None:
-            self._pool.shutdown()
-            self._pool = None
+        """Release the core (its scene and threads)."""
+        self.core = None
 
     def __enter__(self):
         return self
@@ -105,12 +118,6 @@ class RayCaster:
     def local(self, points):
         """Points in local coordinates, ``(P - centre) / b``."""
         return (np.asarray(points, dtype=np.float64) - self.centre) / self.diagonal
-
-    def map(self, function, items):
-        """``[function(item) for item in items]``, over the worker threads."""
-        if self._pool is None or len(items) < 2:
-            return [function(item) for item in items]
-        return list(self._pool.map(function, items))
 
     def first_hit(self, origins, directions, ignore=None, max_length=None):
         """Length and facet of the first hit of every ray, in the mesh's own units.
@@ -139,52 +146,36 @@ class RayCaster:
         length, facet = self.first_hit_local(self.local(origins), directions, ignore, limit)
         return length * self.diagonal, facet
 
-    def first_hit_local(self, origins, directions, ignore=None, limit=None, split=True):
-        """:meth:`first_hit` in local coordinates; ``split=False`` keeps to this thread."""
+    def first_hit_local(self, origins, directions, ignore=None, limit=None):
+        """:meth:`first_hit` in local coordinates (``limit`` too)."""
+        origins, directions = _rows(origins), _rows(directions)
         count = len(origins)
-        origins = np.asarray(origins, dtype=np.float64)
-        directions = np.asarray(directions, dtype=np.float64)
-        ignore = np.full(count, -1) if ignore is None else np.asarray(ignore)
-        limit = np.full(count, _UNLIMITED) if limit is None else np.asarray(limit, np.float64)
-        if split:
-            parts = self.map(
-                lambda piece: self.first_hit_local(
-                    origins[piece], directions[piece], ignore[piece], limit[piece], False
-                ),
-                self.split(count),
-            )
-            return tuple(np.concatenate(arrays) for arrays in zip(*parts))
-        # first pass: every ray from RAY_EPSILON along it, without gathering copies
-        hit_at, facet = self._intersect(
-            origins + RAY_EPSILON * directions, directions, limit - RAY_EPSILON
-        )
-        length = np.where(facet >= 0, RAY_EPSILON + hit_at, np.inf)
-        facet[(facet < 0) | (limit <= RAY_EPSILON)] = -1
-        length[facet < 0] = np.inf
-        # a hit of the ray's own facet is a float32 rounding artefact: cast again past it
-        pending = np.flatnonzero((facet >= 0) & (facet == ignore))
-        start = length[pending] + RAY_EPSILON
-        length[pending], facet[pending] = np.inf, -1
-        for _ in range(MAX_RECASTS):
-            keep = start < limit[pending]
-            pending, start = pending[keep], start[keep]
-            if len(pending) == 0:
-                break
-            hit_at, hit_facet = self._intersect(
-                origins[pending] + start[:, None] * directions[pending],
-                directions[pending],
-                limit[pending] - start,
-            )
-            hit = hit_facet >= 0
-            own = hit & (hit_facet == ignore[pending])
-            accept = hit & ~own
-            length[pending[accept]] = start[accept] + hit_at[accept]
-            facet[pending[accept]] = hit_facet[accept]
-            start = start[own] + hit_at[own] + RAY_EPSILON
-            pending = pending[own]
-        return length, facet
+        ignore = _facets(ignore, count)
+        limit = np.full(count, UNLIMITED) if limit is None else _values(limit, count)
+        return self.core.first_hit(origins, directions, ignore, limit)
 
-    def segments_clear_local(self, origins, offsets, ignore=None, split=True):
+    def cone_minimum_local(self, origins, directions, ignore):
+        """Shortest first hit (local length) of each origin's bundle of rays, unlimited.
+
+        Parameters
+        ----------
+        origins : (n, 3) float
+        directions : (n, r, 3) float
+            ``r`` unit directions per origin.
+        ignore : (n,) int
+
+        Returns
+        -------
+        (n,) float64
+            ``inf`` where every ray of the bundle misses.
+        """
+        origins = _rows(origins)
+        rays = directions.shape[1]
+        return self.core.cone_minimum(
+            origins, _rows(directions.reshape(-1, 3)), _facets(ignore, len(origins)), rays
+        )
+
+    def segments_clear_local(self, origins, offsets, ignore=None):
         """Whether each open segment ``(o, o + offset)`` meets the surface nowhere.
 
         Hits of the facet ``ignore[i]`` and hits within ``RAY_EPSILON * b`` of either end
@@ -198,114 +189,25 @@ class RayCaster:
         origins, offsets : (n, 3) float
             In local coordinates.
         ignore : (n,) int, optional
-        split : bool
-            Share the batch between the worker threads (False inside a worker).
 
         Returns
         -------
         (n,) bool
         """
-        count = len(origins)
-        ignore = np.full(count, -1) if ignore is None else np.asarray(ignore)
-        if split:
-            parts = self.map(
-                lambda piece: self.segments_clear_local(
-                    origins[piece], offsets[piece], ignore[piece], False
-                ),
-                self.split(count),
-            )
-            return np.concatenate(parts)
-        # float32 is what Embree computes in: build the occlusion rays in it directly
-        offsets32 = np.asarray(offsets, dtype=np.float32)
-        length = np.sqrt(np.einsum("ij,ij->i", offsets32, offsets32))
-        clear = np.ones(count, dtype=bool)
-        long_enough = length > 2.0 * RAY_EPSILON
-        # the usual case, every segment long enough, needs no copies
-        rows = slice(None) if long_enough.all() else np.flatnonzero(long_enough)
-        if not long_enough.any():
-            return clear
-        directions = offsets32[rows] / length[rows, None]
-        start = np.asarray(origins, dtype=np.float32)[rows] + np.float32(RAY_EPSILON) * directions
-        occluded = self._occluded(start, directions, length[rows] - np.float32(2.0 * RAY_EPSILON))
-        rows = np.arange(count)[rows]
-        suspects = rows[occluded]
-        start, directions = start[occluded], directions[occluded]
-        # Only a start within rounding of its own facet's plane, or heading towards it, can
-        # be occluded by that facet; every other occlusion (and any without an own facet)
-        # is another facet's, and final.
-        own = ignore[suspects]
-        normal = self._facet_normal32[own]
-        height = np.einsum("ij,ij->i", start - self._facet_corner32[own], normal)
-        rising = np.einsum("ij,ij->i", directions, normal) * np.sign(height)
-        clear_of_own = (np.abs(height) > self._own_plane_clearance[own]) & (rising > GRAZING_COSINE)
-        clear[suspects] = False
-        recast = (own >= 0) & ~clear_of_own
-        if recast.any():
-            _, facet = self.first_hit_local(
-                np.asarray(origins, dtype=np.float64)[suspects[recast]],
-                directions[recast].astype(np.float64),
-                own[recast],
-                length[suspects[recast]] - RAY_EPSILON,
-                False,
-            )
-            clear[suspects[recast]] = facet < 0
-        return clear
+        origins = _rows(origins)
+        return self.core.segments_clear(origins, _rows(offsets), _facets(ignore, len(origins)))
 
-    def split(self, rays, rays_per_item=1):
-        """Contiguous slices of the items of a batch of ``rays``, one per worker thread.
 
-        Parameters
-        ----------
-        rays : int
-            Rays in the batch.
-        rays_per_item : int
-            Rays each item casts; the slices index items.
+def _rows(points):
+    return np.ascontiguousarray(points, dtype=np.float64).reshape(-1, 3)
 
-        Returns
-        -------
-        list of slice
-        """
-        items = rays // rays_per_item
-        pieces = min(self.threads, max(1, rays // _MIN_RAYS_PER_THREAD))
-        bounds = np.linspace(0, items, pieces + 1).astype(int)
-        return [slice(bounds[i], bounds[i + 1]) for i in range(pieces)]
 
-    def _intersect(self, origins, directions, limit):
-        """Facet hit by each ray (Embree) and its distance, from that facet's float64 plane.
+def _facets(facets, count):
+    if facets is None:
+        return np.full(count, -1, dtype=np.int64)
+    return np.ascontiguousarray(facets, dtype=np.int64)
 
-        Asking Embree for the facet alone is much cheaper than for its full hit record; the
-        distance along the ray to the plane of the facet hit is the hit distance. Grazing
-        hits, where that is ill-conditioned, ask Embree for its distance instead.
-        """
-        facet = self._run(origins, directions, limit, {"query": "INTERSECT"}).astype(np.int64)
-        hit = np.flatnonzero(facet >= 0)
-        length = np.full(len(facet), np.inf)
-        normal = self._plane_normal[facet[hit]]
-        along = np.einsum("ij,ij->i", directions[hit], normal)
-        towards = self._plane_offset[facet[hit]] - np.einsum("ij,ij->i", origins[hit], normal)
-        grazing = np.abs(along) < GRAZING_COSINE
-        with np.errstate(divide="ignore", invalid="ignore"):
-            length[hit] = np.clip(towards / along, 0.0, limit[hit])
-        if grazing.any():
-            rows = hit[grazing]
-            length[rows] = self._run(
-                origins[rows], directions[rows], limit[rows], {"query": "DISTANCE"}
-            )
-        return length, facet
 
-    def _occluded(self, origins, directions, limit):
-        return self._run(origins, directions, limit, {"query": "OCCLUDED"}) >= 0
-
-    def _run(self, origins, directions, limit, options):
-        began = time.perf_counter()
-        result = self._scene.run(
-            np.ascontiguousarray(origins, dtype=np.float32),
-            np.ascontiguousarray(directions, dtype=np.float32),
-            dists=np.ascontiguousarray(np.minimum(limit, _UNLIMITED), dtype=np.float32),
-            **options,
-        )
-        with self._lock:
-            self.rays_cast += len(origins)
-            self.rays_occluded += len(origins) if options.get("query") == "OCCLUDED" else 0
-            self.seconds_casting += time.perf_counter() - began
-        return result
+def _values(values, count):
+    values = np.ascontiguousarray(values, dtype=np.float64)
+    return np.full(count, values) if values.ndim == 0 else values

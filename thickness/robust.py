@@ -104,7 +104,8 @@ def robust(
     info : dict, only if ``return_info``
         ``n``, ``k``, ``points`` (``|D|``), ``queries``, ``rays`` (total cast, visibility
         included), ``occlusion_rays`` (the visibility queries among them), ``seconds``,
-        ``seconds_casting``, ``degenerate``, ``no_hit_samples`` (among the points cast),
+        ``seconds_cones`` (Algorithm 2), ``seconds_search`` (Algorithm 3), ``degenerate``,
+        ``no_hit_samples`` (among the points cast),
         ``no_visible_queries``, ``normals``, ``vertex_weighting``, ``queries_in_cloud``, ``bounded_search``,
         ``normal_fallbacks`` (samples and queries given their facet normal because the
         interpolated one vanished or did not point into the facet's inner side; 0 with facet
@@ -177,6 +178,7 @@ def robust(
             all_normals = np.vstack([sample_normals, query_normals])
         else:
             all_points, all_facets, all_normals = samples, sample_facets, sample_normals
+        cones_began = time.perf_counter()
         D, diameter = half_diameter_points(
             caster,
             all_points,
@@ -189,6 +191,7 @@ def robust(
             iterations=iterations,
             rng=rng,
         )
+        seconds_cones = time.perf_counter() - cones_began
         has_point = ~np.isnan(D[:, 0])
         D = D[has_point]
 
@@ -203,14 +206,15 @@ def robust(
         if queries_in_cloud and bounded_search:
             own = diameter[len(samples):]
             reach = np.where(np.isfinite(own), np.maximum(d_max * b, own), d_max * b)
+        search_began = time.perf_counter()
         bar = tqdm(total=len(query_points), desc="t: queries", unit="q", disable=not progress)
         values, visible = robust_distance(
             caster, D, query_points, query_normals, query_facets, k, d_max * b, reach=reach,
             progress=bar.update,
         )
         bar.close()
-        rays_cast, seconds_casting = caster.rays_cast, caster.seconds_casting
-        rays_occluded = caster.rays_occluded
+        seconds_search = time.perf_counter() - search_began
+        rays_cast, rays_occluded = caster.rays_cast, caster.rays_occluded
 
     if default_queries:
         t = np.full(len(F), np.nan)
@@ -227,7 +231,8 @@ def robust(
         "rays": int(rays_cast),
         "occlusion_rays": int(rays_occluded),
         "seconds": time.perf_counter() - began,
-        "seconds_casting": seconds_casting,
+        "seconds_cones": seconds_cones,
+        "seconds_search": seconds_search,
         "degenerate": int(np.count_nonzero(degenerate)),
         "no_hit_samples": int(np.count_nonzero(~has_point)),
         "no_visible_queries": int(np.count_nonzero(visible == 0)),

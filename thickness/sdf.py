@@ -43,7 +43,7 @@ def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, seed=0, retur
         could reach.
     info : dict, only if ``return_info``
         ``n`` (facets cast from), ``k`` (None), ``rays`` (total cast), ``seconds``,
-        ``seconds_casting``, ``degenerate``, ``filled_from_neighbours``, ``unfilled``.
+        ``seconds_rays`` (the ray stage), ``degenerate``, ``filled_from_neighbours``, ``unfilled``.
     """
     began = time.perf_counter()
     V, F = check_input(V, F)
@@ -55,13 +55,15 @@ def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, seed=0, retur
         centroids, inward, _, degenerate = facet_frames(V, F, caster.diagonal)
         cast_from = np.flatnonzero(~degenerate)
         directions = cone_directions(inward[cast_from], rays, cone_angle, rng)
+        rays_began = time.perf_counter()
         per_facet = directions.shape[1]
         length, hit = caster.first_hit(
             np.repeat(centroids[cast_from], per_facet, axis=0),
             directions.reshape(-1, 3),
             np.repeat(cast_from, per_facet),
         )
-        rays_cast, seconds_casting = caster.rays_cast, caster.seconds_casting
+        seconds_rays = time.perf_counter() - rays_began
+        rays_cast = caster.rays_cast
 
     # the hit facet must face the ray: its outward normal (minus its inward one) along the ray
     facing = -np.einsum("ij,ij->i", inward[np.maximum(hit, 0)], directions.reshape(-1, 3))
@@ -84,7 +86,7 @@ def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, seed=0, retur
         "k": None,
         "rays": int(rays_cast),
         "seconds": time.perf_counter() - began,
-        "seconds_casting": seconds_casting,
+        "seconds_rays": seconds_rays,
         "degenerate": int(np.count_nonzero(degenerate)),
         "filled_from_neighbours": missing_before - unfilled,
         "unfilled": unfilled,

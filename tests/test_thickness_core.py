@@ -1,0 +1,131 @@
+"""The compiled core against the numpy implementation it replaced and against the definitions.
+
+``tests/data/numpy_path_seed0.npz`` holds the results of the numpy implementation (commit
+941a7e7, the last before the core) at seed 0 on four meshes; the core must give the same
+arrays: bitwise for delta_SDF and for the half-diameter cloud, within 1e-12 relative for t,
+whose sum of squared distances the numpy path added up block by block (pairwise) and the
+core adds up point by point.
+"""
+
+import importlib.metadata
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+from sequential_reference import robust_distance_sequential
+
+import analytic
+from analytic.load_mesh import load_mesh
+from distortions import noise, soup
+from thickness import _core, embree_library, robust, sdf
+from thickness.ray_caster import RayCaster
+from thickness.robust_distance import robust_distance
+
+FIXTURE = Path(__file__).parent / "data" / "numpy_path_seed0.npz"
+
+
+def _mesh(name, shared_meshes=None):
+    V, F = analytic.torus()
+    if name == "torus":
+        return V, F
+    if name == "noisy_torus":
+        return noise.apply(V, F, 0.01, np.random.default_rng(7))
+    if name == "soup_torus":
+        return soup.apply(V, F, 0.1, np.random.default_rng(7))
+    return load_mesh(shared_meshes / "u.off")
+
+
+@pytest.fixture(scope="module")
+def numpy_path():
+    return np.load(FIXTURE)
+
+
+@pytest.mark.parametrize("name", ["torus", "noisy_torus", "soup_torus", "u_part"])
+def test_the_core_gives_the_numpy_paths_arrays(name, numpy_path, request):
+    shared = request.getfixturevalue("shared_meshes") if name == "u_part" else None
+    V, F = _mesh(name, shared)
+    expected = {key.split("/")[1]: numpy_path[key] for key in numpy_path if key.startswith(name + "/")}
+    got = {
+        "t": robust(V, F, n_tilde=2e4, seed=0),
+        "t_vertex": robust(V, F, n_tilde=2e4, seed=1, normals="vertex", queries_in_cloud=False),
+        "sdf": sdf(V, F, seed=0),
+    }
+    np.testing.assert_array_equal(got["sdf"], expected["sdf"])
+    for key in ("t", "t_vertex"):
+        np.testing.assert_array_equal(np.isnan(got[key]), np.isnan(expected[key]))
+        np.testing.assert_allclose(got[key], expected[key], rtol=1e-12, atol=0)
+
+
+def test_the_walk_gives_points_by_distance_then_index():
+    # a lattice: many exactly equal distances, so the tie order is what is tested
+    grid = np.stack(np.meshgrid(*[np.arange(-3.0, 4.0)] * 3, indexing="ij"), -1).reshape(-1, 3)
+    rng = np.random.default_rng(3)
+    points = grid[rng.permutation(len(grid))] * 0.125
+    tree = _core.PointTree(np.ascontiguousarray(points))
+    for query in ([0.0, 0.0, 0.0], [0.0625, 0.0, 0.0], [0.3, -0.2, 0.05], [5.0, 5.0, 5.0]):
+        offsets = points - query
+        squared = (offsets[:, 0] ** 2 + offsets[:, 2] ** 2) + offsets[:, 1] ** 2
+        expected = np.lexsort((np.arange(len(points)), squared))
+        indices, distances = tree.walk(query, len(points) + 5)
+        np.testing.assert_array_equal(indices, expected)
+        np.testing.assert_array_equal(distances, squared[expected])
+
+
+@pytest.mark.parametrize("k", [1, 7, 60, 400])
+@pytest.mark.parametrize("d_max", [0.02, 0.2, 10.0])
+def test_packets_and_the_walk_match_the_sequential_loop(k, d_max):
+    # the noisy torus: concave, self-shadowing, so many candidates are hidden
+    V, F = noise.apply(*analytic.torus(n_u=24, n_v=16), 0.02, np.random.default_rng(1))
+    rng = np.random.default_rng(2)
+    with RayCaster(V, F) as caster:
+        b = caster.diagonal
+        facets = rng.choice(len(F), 40, replace=False)
+        corners = V[F[facets]]
+        queries = corners.mean(axis=1)
+        normal = -np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+        normal /= np.linalg.norm(normal, axis=1, keepdims=True)
+        # a cloud inside and outside the surface, fewer points than the largest k
+        D = V[rng.choice(len(V), 300, replace=False)] + rng.normal(0, 0.05 * b, (300, 3))
+        reach = np.where(np.arange(40) % 3 == 0, 0.05 * b, np.inf)
+        got_t, got_j = robust_distance(caster, D, queries, normal, facets, k, d_max * b, reach)
+        want_t, want_j = robust_distance_sequential(
+            caster, D, queries, normal, facets, k, d_max * b, reach
+        )
+    np.testing.assert_array_equal(got_j, want_j)
+    np.testing.assert_allclose(got_t, want_t, rtol=1e-12)
+    assert (got_j == 0).any() and (k == 1 or got_j.max() > 1)
+
+
+def test_a_missing_embreex_is_named(monkeypatch):
+    def not_installed(name):
+        raise importlib.metadata.PackageNotFoundError(name)
+
+    monkeypatch.setattr(importlib.metadata, "files", not_installed)
+    with pytest.raises(RuntimeError, match="needs embreex"):
+        embree_library.embree_library()
+
+
+def test_an_embreex_without_embree_4_is_named(monkeypatch):
+    monkeypatch.setattr(importlib.metadata, "files", lambda name: [])
+    with pytest.raises(RuntimeError, match=r"ships no Embree 4 library.*embreex >= 4.4"):
+        embree_library.embree_library()
+
+
+def test_the_library_found_is_embree_4_and_loads():
+    path = embree_library.embree_library()
+    assert "embree4" in Path(path).name and Path(path).is_file()
+    _core.load_embree(path)
+
+
+def test_a_library_that_cannot_be_opened_fails_with_its_path(tmp_path):
+    # the core keeps the first library it loads, so a bad path is tried in a fresh process
+    fake = tmp_path / "libembree4.so.4"
+    fake.write_text("not a library")
+    result = subprocess.run(
+        [sys.executable, "-c", f"from thickness import _core; _core.load_embree({str(fake)!r})"],
+        check=False, capture_output=True, text=True, cwd=Path(__file__).parents[1],
+    )
+    assert result.returncode != 0
+    assert f"RuntimeError: cannot load Embree from {fake}" in result.stderr

@@ -1,0 +1,122 @@
+"""``python -m thickness.bench``: the compiled core against bare Embree and the numpy path.
+
+For the paper's 1,740-facet sphere, a 19,800-facet ellipsoid and, when ``../shared/meshes``
+is there, the armadillo and the three lion poses, at Table 3 settings and seed 0, on 1 and
+on 2 threads, it prints per mesh and method:
+
+- ``core s``: the wall time of the estimator with the core;
+- ``bare s``: the wall time bare Embree takes for *the same rays*: every ray the core sent
+  is logged in a second run and cast again with nothing around the calls, in the same
+  calls (single rays, 16-ray packets) on the same number of threads; ``in embree`` is
+  ``bare s / core s``;
+- ``numpy s``: the wall time of the numpy implementation the core replaced
+  (``thickness.bench.numpy_path``), ``speed-up`` its ratio to the core, and ``max rel``
+  the largest relative difference between the two results;
+- for delta_SDF, ``libigl s``: libigl's ``shape_diameter_function`` (Embree too) on the same
+  facet centroids with the same number of rays per facet.
+"""
+
+import argparse
+import os
+import time
+from pathlib import Path
+
+import numpy as np
+
+import analytic
+from analytic.load_mesh import load_mesh
+
+from .. import _core
+from ..facet_frames import facet_frames
+from ..ray_caster import RayCaster
+from ..robust import robust
+from ..sdf import sdf
+from .numpy_path import robust_numpy_path
+
+SHARED_MESHES = Path(__file__).resolve().parents[3] / "shared" / "meshes"
+REAL_MESHES = ("armadillo.obj", "lion_pose0.obj", "lion_pose1.obj", "lion_pose2.obj")
+
+
+def bench_meshes(shared=SHARED_MESHES):
+    """``{label: (V, F)}``: the two analytic meshes, then the real ones found in ``shared``."""
+    meshes = {
+        "sphere": analytic.sphere(),
+        "ellipsoid 0.5 x 0.8 x 1": analytic.ellipsoid(0.5, 0.8, 1.0),
+    }
+    for name in REAL_MESHES:
+        if (shared / name).is_file():
+            meshes[name.split(".")[0]] = load_mesh(shared / name)
+    return meshes
+
+
+def bare_seconds(V, F, estimator, threads, **parameters):
+    """Rays the estimator casts and the wall time bare Embree needs for exactly those rays."""
+    _core.set_recording(True)
+    try:
+        estimator(V, F, **parameters)
+    finally:
+        _core.set_recording(False)
+    corners = RayCaster(V, F, threads=threads).corners
+    return _core.replay_recorded(corners, threads)
+
+
+def libigl_sdf_seconds(V, F, rays):
+    """Wall time of libigl's Embree SDF from every facet centroid, ``rays`` rays each."""
+    import igl.embree
+
+    centroids, inward, _, _ = facet_frames(V, F, np.linalg.norm(np.ptp(V, axis=0)))
+    began = time.perf_counter()
+    igl.embree.shape_diameter_function(
+        np.asarray(V, np.float64), np.asarray(F, np.int64), centroids, -inward, rays
+    )
+    return time.perf_counter() - began
+
+
+def relative_difference(a, b):
+    both = ~np.isnan(a) & ~np.isnan(b)
+    if not np.array_equal(np.isnan(a), np.isnan(b)):
+        return np.inf
+    return float(np.max(np.abs(a[both] - b[both]) / np.abs(b[both]))) if both.any() else 0.0
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m thickness.bench", description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--seed", type=int, default=0)
+    parser.add_argument("--threads", type=int, nargs="+", default=[2, 1])
+    parser.add_argument("--no-numpy", action="store_true",
+                        help="skip the numpy path (it takes several times longer)")
+    args = parser.parse_args(argv)
+    meshes = bench_meshes()
+    header = (f"{'mesh':24} {'facets':>7} {'method':6} {'n':>7} {'k':>5} {'rays':>10} "
+              f"{'core s':>7} {'bare s':>7} {'in embree':>9} {'numpy s':>8} {'speed-up':>8} "
+              f"{'max rel':>8} {'libigl s':>8}")
+    for threads in args.threads:
+        os.environ["THICKNESS_THREADS"] = str(threads)
+        print(f"\nthreads: {threads}")
+        print(header, flush=True)
+        for name, (V, F) in meshes.items():
+            for method in ("t", "sdf"):
+                estimator = robust if method == "t" else sdf
+                values, info = estimator(V, F, seed=args.seed, return_info=True)
+                rays, bare = bare_seconds(V, F, estimator, threads, seed=args.seed)
+                numpy_s = speed_up = difference = libigl = "-"
+                if method == "t" and not args.no_numpy:
+                    began = time.perf_counter()
+                    reference = robust_numpy_path(V, F, seed=args.seed)
+                    seconds = time.perf_counter() - began
+                    numpy_s, speed_up = f"{seconds:.2f}", f"{seconds / info['seconds']:.2f}"
+                    difference = f"{relative_difference(values, reference):.1e}"
+                if method == "sdf":
+                    libigl = f"{libigl_sdf_seconds(V, F, 31):.2f}"
+                print(
+                    f"{name:24} {len(F):>7} {method:6} {info['n']:>7} {info['k'] or '-'!s:>5} "
+                    f"{rays:>10} {info['seconds']:>7.2f} {bare:>7.2f} "
+                    f"{bare / info['seconds']:>9.0%} {numpy_s:>8} {speed_up:>8} "
+                    f"{difference:>8} {libigl:>8}",
+                    flush=True,
+                )
+
+
+if __name__ == "__main__":
+    main()

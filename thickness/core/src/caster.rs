@@ -1,0 +1,285 @@
+//! First hits and segment visibility against one mesh: the arithmetic of
+//! `thickness.ray_caster.RayCaster` (float64 set-up, float32 rays, float64 plane distances),
+//! one ray at a time, so that both give the same bits.
+
+use crate::embree::{Ray, Ray16, Scene, Valid16, INVALID_ID};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+/// Embree's "no limit" ray length, in local (unit-diagonal) coordinates.
+const UNLIMITED: f64 = 1e30;
+
+/// The tolerances of `thickness/tolerances.py`, passed in so they live in one place.
+#[derive(Clone, Copy)]
+pub struct Tolerances {
+    pub ray_epsilon: f64,
+    pub grazing_cosine: f64,
+    pub max_recasts: usize,
+}
+
+/// Per-facet data the caster needs besides the scene.
+pub struct Facets {
+    /// Unit normal and offset of each facet's float64 plane (local coordinates).
+    pub plane_normal: Vec<[f64; 3]>,
+    pub plane_offset: Vec<f64>,
+    /// Unit normal and first corner of the float32 triangle Embree holds.
+    pub normal32: Vec<[f32; 3]>,
+    pub corner32: Vec<[f32; 3]>,
+    /// Height above its own facet's plane beyond which a start cannot hit that facet.
+    pub clearance: Vec<f32>,
+}
+
+pub struct Caster {
+    pub scene: Scene,
+    pub facets: Facets,
+    pub tolerances: Tolerances,
+    pub rays: AtomicU64,
+    pub occlusion_rays: AtomicU64,
+}
+
+/// One visibility segment, set up in float32 as Embree will see it.
+#[derive(Clone, Copy, Default)]
+pub struct Segment {
+    pub ray: Ray,
+    /// The segment's float32 length.
+    pub length: f32,
+}
+
+/// A float64 dot product summed as numpy's `einsum("ij,ij->i")` sums three terms on this
+/// project's machines (two-lane SIMD: `(x0 + x2) + x1`), so that the core reproduces the
+/// numpy implementation it replaced bit for bit.
+#[inline]
+pub fn dot64(a: &[f64; 3], b: &[f64; 3]) -> f64 {
+    (a[0] * b[0] + a[2] * b[2]) + a[1] * b[1]
+}
+
+/// A float32 dot product summed as numpy's float32 `einsum` sums three terms (four-lane
+/// SIMD: `(x0 + x1) + x2`).
+#[inline]
+fn dot32(a: &[f32; 3], b: &[f32; 3]) -> f32 {
+    (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]
+}
+
+#[inline]
+fn sign32(x: f32) -> f32 {
+    if x > 0.0 {
+        1.0
+    } else if x < 0.0 {
+        -1.0
+    } else {
+        x // 0 stays 0, NaN stays NaN, as numpy.sign
+    }
+}
+
+impl Caster {
+    /// `RayCaster._intersect` for one ray: the facet hit and its distance along the ray, from
+    /// that facet's float64 plane (Embree's own float32 distance where the ray grazes it).
+    #[inline]
+    fn intersect(&self, origin: &[f64; 3], direction: &[f64; 3], limit: f64) -> (f64, i64) {
+        let ray = Ray::new(
+            [origin[0] as f32, origin[1] as f32, origin[2] as f32],
+            [direction[0] as f32, direction[1] as f32, direction[2] as f32],
+            limit.min(UNLIMITED) as f32,
+        );
+        self.rays.fetch_add(1, Ordering::Relaxed);
+        let (facet, tfar) = self.scene.intersect(&ray);
+        if facet == INVALID_ID {
+            return (f64::INFINITY, -1);
+        }
+        let f = facet as usize;
+        let normal = &self.facets.plane_normal[f];
+        let along = dot64(direction, normal);
+        if along.abs() < self.tolerances.grazing_cosine {
+            return (tfar as f64, facet as i64);
+        }
+        let towards = self.facets.plane_offset[f] - dot64(origin, normal);
+        ((towards / along).max(0.0).min(limit), facet as i64)
+    }
+
+    /// `RayCaster.first_hit_local` for one ray: distance and facet of the first hit past
+    /// `ray_epsilon`, skipping the facet `ignore` (re-cast past it), within `limit`.
+    pub fn first_hit(&self, origin: &[f64; 3], direction: &[f64; 3], ignore: i64, limit: f64) -> (f64, i64) {
+        let eps = self.tolerances.ray_epsilon;
+        if limit <= eps {
+            return (f64::INFINITY, -1);
+        }
+        let start_point = [
+            origin[0] + eps * direction[0],
+            origin[1] + eps * direction[1],
+            origin[2] + eps * direction[2],
+        ];
+        let (hit_at, facet) = self.intersect(&start_point, direction, limit - eps);
+        if facet < 0 {
+            return (f64::INFINITY, -1);
+        }
+        if facet != ignore {
+            return (eps + hit_at, facet);
+        }
+        // a hit of the ray's own facet is a float32 rounding artefact: cast again past it
+        let mut start = (eps + hit_at) + eps;
+        for _ in 0..self.tolerances.max_recasts {
+            if !(start < limit) {
+                break;
+            }
+            let from = [
+                origin[0] + start * direction[0],
+                origin[1] + start * direction[1],
+                origin[2] + start * direction[2],
+            ];
+            let (hit_at, facet) = self.intersect(&from, direction, limit - start);
+            if facet < 0 {
+                break;
+            }
+            if facet != ignore {
+                return (start + hit_at, facet);
+            }
+            start = start + hit_at + eps;
+        }
+        (f64::INFINITY, -1)
+    }
+
+    /// The float32 occlusion ray of the open segment `(origin, origin + offset)`, or `None`
+    /// when the segment is too short to test (it is then clear).
+    #[inline]
+    pub fn segment(&self, origin: &[f64; 3], offset: &[f64; 3]) -> Option<Segment> {
+        let eps32 = self.tolerances.ray_epsilon as f32;
+        let two_eps32 = (2.0 * self.tolerances.ray_epsilon) as f32;
+        let o = [offset[0] as f32, offset[1] as f32, offset[2] as f32];
+        let length = dot32(&o, &o).sqrt();
+        if !(length > two_eps32) {
+            return None;
+        }
+        let direction = [o[0] / length, o[1] / length, o[2] / length];
+        let start = [
+            origin[0] as f32 + eps32 * direction[0],
+            origin[1] as f32 + eps32 * direction[1],
+            origin[2] as f32 + eps32 * direction[2],
+        ];
+        let tfar = (length - two_eps32).min(UNLIMITED as f32);
+        Some(Segment { ray: Ray::new(start, direction, tfar), length })
+    }
+
+    /// Settle an occluded segment from `origin` whose origin lies on facet `own` (-1: none):
+    /// only a start within rounding of its own facet's plane, or heading towards it, can be
+    /// occluded by that facet alone, and is cast again as a first-hit ray skipping it.
+    pub fn occluded_segment_clear(&self, origin: &[f64; 3], segment: &Segment, own: i64) -> bool {
+        if own < 0 {
+            return false;
+        }
+        let f = own as usize;
+        let normal = &self.facets.normal32[f];
+        let corner = &self.facets.corner32[f];
+        let start = &segment.ray.org;
+        let relative = [start[0] - corner[0], start[1] - corner[1], start[2] - corner[2]];
+        let height = dot32(&relative, normal);
+        let rising = dot32(&segment.ray.dir, normal) * sign32(height);
+        let grazing = self.tolerances.grazing_cosine as f32;
+        if height.abs() > self.facets.clearance[f] && rising > grazing {
+            return false;
+        }
+        let direction = segment.ray.dir.map(|x| x as f64);
+        let limit = (segment.length - self.tolerances.ray_epsilon as f32) as f64;
+        self.first_hit(origin, &direction, own, limit).1 < 0
+    }
+
+    /// `RayCaster.segments_clear_local` for one segment, with a single occlusion ray.
+    pub fn segment_clear(&self, origin: &[f64; 3], offset: &[f64; 3], own: i64) -> bool {
+        let Some(segment) = self.segment(origin, offset) else {
+            return true;
+        };
+        self.rays.fetch_add(1, Ordering::Relaxed);
+        self.occlusion_rays.fetch_add(1, Ordering::Relaxed);
+        if !self.scene.occluded(&segment.ray) {
+            return true;
+        }
+        self.occluded_segment_clear(origin, &segment, own)
+    }
+
+    /// Visibility of segments that share their origin (one query's candidates): the
+    /// segments are sorted by direction and cast 16 at a time. `clear[i]` receives the
+    /// answer for `offsets[i]`. `scratch` holds buffers reused between calls.
+    pub fn segments_clear_from(
+        &self,
+        origin: &[f64; 3],
+        offsets: &[[f64; 3]],
+        own: i64,
+        clear: &mut Vec<bool>,
+        scratch: &mut PacketScratch,
+    ) {
+        clear.clear();
+        clear.resize(offsets.len(), true);
+        let PacketScratch { segments, rows, order, counts } = scratch;
+        segments.clear();
+        rows.clear();
+        for (row, offset) in offsets.iter().enumerate() {
+            if let Some(segment) = self.segment(origin, offset) {
+                segments.push(segment);
+                rows.push(row);
+            }
+        }
+        sort_by_direction(segments, order, counts);
+        let cast = segments.len() as u64;
+        self.rays.fetch_add(cast, Ordering::Relaxed);
+        self.occlusion_rays.fetch_add(cast, Ordering::Relaxed);
+        let mut packet = Ray16::default();
+        for lanes in order.chunks(16) {
+            let mut valid = Valid16::default();
+            for (lane, &i) in lanes.iter().enumerate() {
+                packet.set(lane, &segments[i].ray);
+                valid.0[lane] = -1;
+            }
+            self.scene.occluded16(&valid, &mut packet);
+            for (lane, &i) in lanes.iter().enumerate() {
+                if packet.tfar[lane] < 0.0 {
+                    clear[rows[i]] = self.occluded_segment_clear(origin, &segments[i], own);
+                }
+            }
+        }
+    }
+}
+
+/// Buffers of [`Caster::segments_clear_from`], kept per worker thread.
+#[derive(Default)]
+pub struct PacketScratch {
+    segments: Vec<Segment>,
+    rows: Vec<usize>,
+    order: Vec<usize>,
+    counts: Vec<usize>,
+}
+
+/// Directions are bucketed by cube-map face and a 4 x 4 grid on it.
+const DIRECTION_BUCKETS: usize = 6 * 16;
+
+#[inline]
+fn direction_bucket(d: &[f32; 3]) -> usize {
+    let a = [d[0].abs(), d[1].abs(), d[2].abs()];
+    let axis = if a[0] >= a[1] && a[0] >= a[2] {
+        0
+    } else if a[1] >= a[2] {
+        1
+    } else {
+        2
+    };
+    let (first, second) = ((axis + 1) % 3, (axis + 2) % 3);
+    let cell = |x: f32| (((x / a[axis] + 1.0) * 2.0) as usize).min(3);
+    let face = 2 * axis + usize::from(d[axis] < 0.0);
+    16 * face + 4 * cell(d[first]) + cell(d[second])
+}
+
+/// `order`: the indices of `segments` grouped by direction bucket (a counting sort, stable).
+fn sort_by_direction(segments: &[Segment], order: &mut Vec<usize>, counts: &mut Vec<usize>) {
+    counts.clear();
+    counts.resize(DIRECTION_BUCKETS + 1, 0);
+    for segment in segments {
+        counts[direction_bucket(&segment.ray.dir) + 1] += 1;
+    }
+    for bucket in 0..DIRECTION_BUCKETS {
+        counts[bucket + 1] += counts[bucket];
+    }
+    order.clear();
+    order.resize(segments.len(), 0);
+    for (i, segment) in segments.iter().enumerate() {
+        let bucket = direction_bucket(&segment.ray.dir);
+        order[counts[bucket]] = i;
+        counts[bucket] += 1;
+    }
+}
