@@ -5,7 +5,7 @@ from pathlib import Path
 
 
 def source_hash(*folders):
-    """Short SHA-256 of the ``*.py`` files in ``folders`` (names and contents, sorted).
+    """Short SHA-256 of the Python and Rust sources under ``folders`` (paths and contents).
 
     Snakemake does not rerun a job when a package it imports changes; the workflow passes
     this hash as a ``params`` entry of the jobs that use the package, and Snakemake reruns
@@ -24,8 +24,13 @@ def source_hash(*folders):
     digest = hashlib.sha256()
     for folder in folders:
         folder = Path(folder)
-        for path in sorted(folder.glob("*.py")):
-            digest.update(f"{folder.name}/{path.name}\0".encode())
+        sources = [
+            path for pattern in ("*.py", "*.rs", "Cargo.toml")
+            for path in folder.rglob(pattern)
+            if "target" not in path.relative_to(folder).parts  # cargo's build folder
+        ]
+        for path in sorted(sources):
+            digest.update(f"{folder.name}/{path.relative_to(folder).as_posix()}\0".encode())
             digest.update(path.read_bytes())
             digest.update(b"\0")
     return digest.hexdigest()[:16]

@@ -68,9 +68,10 @@ def test_the_walk_gives_points_by_distance_then_index():
         offsets = points - query
         squared = (offsets[:, 0] ** 2 + offsets[:, 2] ** 2) + offsets[:, 1] ** 2
         expected = np.lexsort((np.arange(len(points)), squared))
-        indices, distances = tree.walk(query, len(points) + 5)
-        np.testing.assert_array_equal(indices, expected)
-        np.testing.assert_array_equal(distances, squared[expected])
+        for first_batch in (1, 7, 50, len(points)):  # many shells, or one
+            indices, distances = tree.walk(query, len(points) + 5, first_batch)
+            np.testing.assert_array_equal(indices, expected)
+            np.testing.assert_array_equal(distances, squared[expected])
 
 
 @pytest.mark.parametrize("k", [1, 7, 60, 400])

@@ -65,6 +65,17 @@ def test_the_source_hash_follows_contents_only(tmp_path):
     assert source_hash(tmp_path) != before
 
 
+def test_the_source_hash_follows_the_compiled_cores_rust_but_not_its_build(tmp_path):
+    (tmp_path / "core" / "src").mkdir(parents=True)
+    (tmp_path / "core" / "src" / "lib.rs").write_text("fn a() {}\n")
+    before = source_hash(tmp_path)
+    (tmp_path / "core" / "target").mkdir()
+    (tmp_path / "core" / "target" / "build.rs").write_text("fn generated() {}\n")
+    assert source_hash(tmp_path) == before
+    (tmp_path / "core" / "src" / "lib.rs").write_text("fn b() {}\n")
+    assert source_hash(tmp_path) != before
+
+
 def test_an_unreadable_mesh_fails_its_own_job_with_one_line(tmp_path):
     (tmp_path / "broken.obj").write_text("this is not a mesh\n")
     config = tmp_path / "c.yaml"

@@ -3,7 +3,7 @@
 //! one ray at a time, so that both give the same bits.
 
 use crate::embree::{Ray, Ray16, Scene, Valid16, INVALID_ID};
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::cell::Cell;
 
 /// Embree's "no limit" ray length, in local (unit-diagonal) coordinates.
 const UNLIMITED: f64 = 1e30;
@@ -32,8 +32,25 @@ pub struct Caster {
     pub scene: Scene,
     pub facets: Facets,
     pub tolerances: Tolerances,
-    pub rays: AtomicU64,
-    pub occlusion_rays: AtomicU64,
+}
+
+thread_local! {
+    /// Rays and occlusion rays this thread has cast since [`take_ray_counts`]: counted per
+    /// thread, as a shared atomic counter would bounce between the cores on every ray.
+    static RAY_COUNTS: Cell<[u64; 2]> = const { Cell::new([0, 0]) };
+}
+
+#[inline]
+fn count_rays(rays: u64, occlusion_rays: u64) {
+    RAY_COUNTS.with(|counts| {
+        let [r, o] = counts.get();
+        counts.set([r + rays, o + occlusion_rays]);
+    });
+}
+
+/// `[rays, occlusion rays]` this thread has cast since the last call.
+pub fn take_ray_counts() -> [u64; 2] {
+    RAY_COUNTS.with(|counts| counts.replace([0, 0]))
 }
 
 /// One visibility segment, set up in float32 as Embree will see it.
@@ -80,7 +97,7 @@ impl Caster {
             [direction[0] as f32, direction[1] as f32, direction[2] as f32],
             limit.min(UNLIMITED) as f32,
         );
-        self.rays.fetch_add(1, Ordering::Relaxed);
+        count_rays(1, 0);
         let (facet, tfar) = self.scene.intersect(&ray);
         if facet == INVALID_ID {
             return (f64::INFINITY, -1);
@@ -186,8 +203,7 @@ impl Caster {
         let Some(segment) = self.segment(origin, offset) else {
             return true;
         };
-        self.rays.fetch_add(1, Ordering::Relaxed);
-        self.occlusion_rays.fetch_add(1, Ordering::Relaxed);
+        count_rays(1, 1);
         if !self.scene.occluded(&segment.ray) {
             return true;
         }
@@ -217,9 +233,7 @@ impl Caster {
             }
         }
         sort_by_direction(segments, order, counts);
-        let cast = segments.len() as u64;
-        self.rays.fetch_add(cast, Ordering::Relaxed);
-        self.occlusion_rays.fetch_add(cast, Ordering::Relaxed);
+        count_rays(segments.len() as u64, segments.len() as u64);
         let mut packet = Ray16::default();
         for lanes in order.chunks(16) {
             let mut valid = Valid16::default();

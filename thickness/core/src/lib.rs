@@ -14,7 +14,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use rayon::prelude::*;
 use robust_distance::{robust_distance_one, Query, Scratch};
-use std::sync::atomic::Ordering;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
 
@@ -63,16 +63,22 @@ fn load_embree(path: &str) -> PyResult<()> {
 struct Caster {
     core: CoreCaster,
     pool: rayon::ThreadPool,
+    rays: AtomicU64,
+    occlusion_rays: AtomicU64,
 }
 
 static RECORDED: Mutex<Vec<Log>> = Mutex::new(Vec::new());
 
 impl Caster {
-    /// Run `work` on the pool with the GIL released, then collect the threads' ray logs
-    /// if recording.
+    /// Run `work` on the pool with the GIL released, then collect the threads' ray counts
+    /// (and their ray logs, if recording).
     fn run<T: Send>(&self, py: Python<'_>, work: impl FnOnce(&CoreCaster) -> T + Send) -> T {
         py.allow_threads(|| {
             let result = self.pool.install(|| work(&self.core));
+            for [rays, occlusion_rays] in self.pool.broadcast(|_| caster::take_ray_counts()) {
+                self.rays.fetch_add(rays, Ordering::Relaxed);
+                self.occlusion_rays.fetch_add(occlusion_rays, Ordering::Relaxed);
+            }
             if embree::recording() {
                 let logs = self.pool.broadcast(|_| embree::take_log());
                 let mut recorded = RECORDED.lock().unwrap();
@@ -127,21 +133,19 @@ impl Caster {
             scene,
             facets,
             tolerances: Tolerances { ray_epsilon, grazing_cosine, max_recasts },
-            rays: Default::default(),
-            occlusion_rays: Default::default(),
         };
-        Ok(Caster { core, pool })
+        Ok(Caster { core, pool, rays: AtomicU64::new(0), occlusion_rays: AtomicU64::new(0) })
     }
 
     /// Rays sent to Embree so far (re-casts included), and the occlusion rays among them.
     #[getter]
     fn rays_cast(&self) -> u64 {
-        self.core.rays.load(Ordering::Relaxed)
+        self.rays.load(Ordering::Relaxed)
     }
 
     #[getter]
     fn occlusion_rays(&self) -> u64 {
-        self.core.occlusion_rays.load(Ordering::Relaxed)
+        self.occlusion_rays.load(Ordering::Relaxed)
     }
 
     /// First hit of every ray (local coordinates): `(length (n,) f64, facet (n,) i64)`.
@@ -310,16 +314,19 @@ impl PointTree {
         self.tree.len()
     }
 
-    /// The first `count` points of the walk from `query`: `(indices, squared distances)`,
-    /// in increasing squared distance, ties by index.
+    /// The first `count` points of the walk from `query`, whose first shell holds
+    /// `first_batch` points: `(indices, squared distances)`, in increasing squared
+    /// distance, ties by index.
+    #[pyo3(signature = (query, count, first_batch = 16))]
     fn walk<'py>(
         &self,
         py: Python<'py>,
         query: [f64; 3],
         count: usize,
+        first_batch: usize,
     ) -> (Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<f64>>) {
         let mut walk = point_tree::Walk::default();
-        walk.start(&self.tree, query);
+        walk.start(query, first_batch);
         let (mut indices, mut squared) = (Vec::new(), Vec::new());
         while indices.len() < count {
             let Some(point) = walk.next(&self.tree) else { break };

@@ -1,6 +1,6 @@
 //! A k-d tree over the half-diameter points with an incremental nearest-neighbour walk:
 //! points come out in increasing squared distance, ties by index, for as long as the
-//! caller asks, with no re-query from the start (Hjaltason and Samet's best-first search).
+//! caller asks, shell after shell, never re-queried from the start.
 
 use crate::caster::dot64;
 use std::cmp::Ordering;
@@ -85,46 +85,56 @@ fn build(points: &[[f64; 3]], order: &mut [u32], offset: usize, nodes: &mut Vec<
     id
 }
 
-/// A node (`point == false`) or a point of the heap, keyed by squared distance; a node
-/// comes before a point of the same key (it may hold a point of that key and a smaller
-/// index), points of the same key by index.
+/// A point found by a shell query, ordered by squared distance, then index.
 #[derive(Clone, Copy)]
-struct Entry {
+struct Found {
     key: f64,
-    point: bool,
-    /// Node id, or the caller's index of the point.
-    id: u32,
-    /// Tree-order position of the point.
+    /// The caller's index of the point.
+    index: u32,
+    /// Its tree-order position.
     position: u32,
 }
 
-impl PartialEq for Entry {
+impl Found {
+    #[inline]
+    fn after(&self, key: f64, index: u32) -> bool {
+        self.key > key || (self.key == key && self.index > index)
+    }
+}
+
+impl PartialEq for Found {
     fn eq(&self, other: &Self) -> bool {
         self.cmp(other) == Ordering::Equal
     }
 }
-impl Eq for Entry {}
-impl PartialOrd for Entry {
+impl Eq for Found {}
+impl PartialOrd for Found {
     fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
         Some(self.cmp(other))
     }
 }
-impl Ord for Entry {
-    // reversed: BinaryHeap is a max-heap
+impl Ord for Found {
     fn cmp(&self, other: &Self) -> Ordering {
-        other
-            .key
-            .total_cmp(&self.key)
-            .then(other.point.cmp(&self.point))
-            .then(other.id.cmp(&self.id))
+        self.key.total_cmp(&other.key).then(self.index.cmp(&other.index))
     }
 }
 
-/// One query's walk; reusable across queries (its heap keeps its allocation).
+/// One query's walk, reusable across queries (its buffers keep their allocations).
+///
+/// The points come in shells: each refill is a k-nearest query for the next `batch`
+/// points after the last one given (by squared distance, then index), which skips every
+/// node whose farthest corner is nearer than that last point, and the batch doubles
+/// each time, so a long walk costs a few k-nearest queries, never a re-query from the start.
 #[derive(Default)]
 pub struct Walk {
-    heap: BinaryHeap<Entry>,
     query: [f64; 3],
+    shell: Vec<Found>,
+    cursor: usize,
+    last: Option<(f64, u32)>,
+    batch: usize,
+    exhausted: bool,
+    best: BinaryHeap<Found>,
+    stack: Vec<(u32, f64)>,
 }
 
 /// A point as the walk gives it: the caller's index, its offset from the query and the
@@ -136,43 +146,93 @@ pub struct Neighbour {
 }
 
 impl Walk {
-    pub fn start(&mut self, tree: &PointTree, query: [f64; 3]) {
-        self.heap.clear();
+    /// Start a walk from `query` whose first shell holds `first_batch` points.
+    pub fn start(&mut self, query: [f64; 3], first_batch: usize) {
         self.query = query;
-        if !tree.nodes.is_empty() {
-            self.heap.push(Entry { key: 0.0, point: false, id: 0, position: 0 });
-        }
+        self.shell.clear();
+        self.cursor = 0;
+        self.last = None;
+        self.batch = first_batch.max(1);
+        self.exhausted = false;
     }
 
     /// The next nearest point, `None` once every point has been given.
     pub fn next(&mut self, tree: &PointTree) -> Option<Neighbour> {
-        let q = self.query;
-        while let Some(entry) = self.heap.pop() {
-            if entry.point {
-                let p = &tree.points[entry.position as usize];
-                let offset = [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
-                return Some(Neighbour { index: entry.id as usize, offset, squared: entry.key });
+        if self.cursor == self.shell.len() {
+            if self.exhausted {
+                return None;
             }
-            let node = &tree.nodes[entry.id as usize];
+            self.refill(tree);
+            if self.shell.is_empty() {
+                return None;
+            }
+        }
+        let found = self.shell[self.cursor];
+        self.cursor += 1;
+        let p = &tree.points[found.position as usize];
+        let q = &self.query;
+        let offset = [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
+        Some(Neighbour { index: found.index as usize, offset, squared: found.key })
+    }
+
+    /// The next `batch` points after `last`, sorted, into `shell`.
+    fn refill(&mut self, tree: &PointTree) {
+        let q = self.query;
+        let wanted = self.batch;
+        self.batch = self.batch.saturating_mul(2);
+        self.best.clear();
+        self.stack.clear();
+        if !tree.nodes.is_empty() {
+            self.stack.push((0, box_distance(&tree.nodes[0], &q)));
+        }
+        while let Some((id, nearest)) = self.stack.pop() {
+            if self.best.len() == wanted && nearest > self.best.peek().unwrap().key {
+                continue;
+            }
+            let node = &tree.nodes[id as usize];
+            if let Some((last_key, _)) = self.last {
+                if farthest_distance(node, &q) < last_key {
+                    continue; // every point of it has been given
+                }
+            }
             if node.left == 0 {
                 for position in node.start..node.end {
                     let p = &tree.points[position as usize];
                     let offset = [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
-                    self.heap.push(Entry {
-                        key: squared(&offset),
-                        point: true,
-                        id: tree.index[position as usize],
-                        position,
-                    });
+                    let found =
+                        Found { key: squared(&offset), index: tree.index[position as usize], position };
+                    if let Some((last_key, last_index)) = self.last {
+                        if !found.after(last_key, last_index) {
+                            continue;
+                        }
+                    }
+                    if self.best.len() < wanted {
+                        self.best.push(found);
+                    } else if found < *self.best.peek().unwrap() {
+                        *self.best.peek_mut().unwrap() = found;
+                    }
                 }
             } else {
-                for child in [node.left, node.right] {
-                    let box_key = box_distance(&tree.nodes[child as usize], &q);
-                    self.heap.push(Entry { key: box_key, point: false, id: child, position: 0 });
+                let left = box_distance(&tree.nodes[node.left as usize], &q);
+                let right = box_distance(&tree.nodes[node.right as usize], &q);
+                // the nearer child on top of the stack, visited first
+                if left <= right {
+                    self.stack.push((node.right, right));
+                    self.stack.push((node.left, left));
+                } else {
+                    self.stack.push((node.left, left));
+                    self.stack.push((node.right, right));
                 }
             }
         }
-        None
+        self.shell.clear();
+        self.shell.extend(self.best.drain());
+        self.shell.sort_unstable();
+        self.cursor = 0;
+        self.exhausted = self.shell.len() < wanted;
+        if let Some(last) = self.shell.last() {
+            self.last = Some((last.key, last.index));
+        }
     }
 }
 
@@ -191,4 +251,15 @@ fn box_distance(node: &Node, q: &[f64; 3]) -> f64 {
         };
     }
     squared(&gap)
+}
+
+/// Squared distance from `q` to the node's farthest corner, never below that of any point
+/// inside it (for the same reason).
+#[inline]
+fn farthest_distance(node: &Node, q: &[f64; 3]) -> f64 {
+    let mut reach = [0.0; 3];
+    for axis in 0..3 {
+        reach[axis] = (q[axis] - node.lower[axis]).max(node.upper[axis] - q[axis]);
+    }
+    squared(&reach)
 }

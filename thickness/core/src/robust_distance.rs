@@ -44,7 +44,8 @@ pub fn robust_distance_one(
     scratch: &mut Scratch,
 ) -> (f64, usize) {
     let Scratch { walk, offsets, squares, clear, packets } = scratch;
-    walk.start(tree, query.point);
+    // the front test drops some candidates: ask for a quarter more than k at first
+    walk.start(query.point, k + k / 4 + MIN_BATCH);
     let mut held = None;
     let (mut visible, mut total) = (0usize, 0.0f64);
     loop {
