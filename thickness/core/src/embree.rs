@@ -18,8 +18,9 @@ const BUFFER_TYPE_VERTEX: c_int = 1;
 const FORMAT_UINT3: c_int = 0x5003;
 const FORMAT_FLOAT3: c_int = 0x9003;
 
-/// `RTCRay`.
-#[repr(C)]
+/// `RTCRay`, which Embree requires 16-byte aligned (its loads are aligned SSE loads: a
+/// 4-byte-aligned ray on the stack crashes `rtcOccluded1` now and then).
+#[repr(C, align(16))]
 #[derive(Clone, Copy, Default)]
 pub struct Ray {
     pub org: [f32; 3],
@@ -37,6 +38,8 @@ impl Ray {
         Ray { org, tnear: 0.0, dir, time: 0.0, tfar, mask: u32::MAX, id: 0, flags: 0 }
     }
 }
+
+const _: () = assert!(std::mem::size_of::<Ray>() == 48 && std::mem::align_of::<Ray>() == 16);
 
 /// `RTCHit`, padded to 48 bytes: Embree 4.4 may append `instPrimID`, and the hit is
 /// 16-byte aligned either way, so the fields read here sit at the same offsets.
@@ -59,6 +62,9 @@ pub struct RayHit {
     pub ray: Ray,
     pub hit: Hit,
 }
+
+const _: () = assert!(std::mem::size_of::<Hit>() == 48 && std::mem::size_of::<RayHit>() == 96);
+const _: () = assert!(std::mem::size_of::<Ray16>() == 768 && std::mem::align_of::<Ray16>() == 64);
 
 /// `RTCRay16`, structure of arrays, which Embree requires 64-byte aligned.
 #[repr(C, align(64))]
