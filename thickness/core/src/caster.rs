@@ -76,6 +76,16 @@ fn dot32(a: &[f32; 3], b: &[f32; 3]) -> f32 {
     (a[0] * b[0] + a[1] * b[1]) + a[2] * b[2]
 }
 
+/// `origin + length * direction`, as numpy computes it (no fused multiply-add).
+#[inline]
+fn along(origin: &[f64; 3], direction: &[f64; 3], length: f64) -> [f64; 3] {
+    [
+        origin[0] + length * direction[0],
+        origin[1] + length * direction[1],
+        origin[2] + length * direction[2],
+    ]
+}
+
 #[inline]
 fn sign32(x: f32) -> f32 {
     if x > 0.0 {
@@ -119,12 +129,7 @@ impl Caster {
         if limit <= eps {
             return (f64::INFINITY, -1);
         }
-        let start_point = [
-            origin[0] + eps * direction[0],
-            origin[1] + eps * direction[1],
-            origin[2] + eps * direction[2],
-        ];
-        let (hit_at, facet) = self.intersect(&start_point, direction, limit - eps);
+        let (hit_at, facet) = self.intersect(&along(origin, direction, eps), direction, limit - eps);
         if facet < 0 {
             return (f64::INFINITY, -1);
         }
@@ -137,12 +142,7 @@ impl Caster {
             if !(start < limit) {
                 break;
             }
-            let from = [
-                origin[0] + start * direction[0],
-                origin[1] + start * direction[1],
-                origin[2] + start * direction[2],
-            ];
-            let (hit_at, facet) = self.intersect(&from, direction, limit - start);
+            let (hit_at, facet) = self.intersect(&along(origin, direction, start), direction, limit - start);
             if facet < 0 {
                 break;
             }

@@ -249,11 +249,16 @@ impl Scene {
     /// The facet hit first and Embree's hit distance, `INVALID_ID` on a miss.
     #[inline]
     pub fn intersect(&self, ray: &Ray) -> (u32, f32) {
+        record(|log| log.intersect.push(*ray));
+        self.intersect_unrecorded(ray)
+    }
+
+    #[inline]
+    fn intersect_unrecorded(&self, ray: &Ray) -> (u32, f32) {
         let mut query = RayHit { ray: *ray, hit: Hit::default() };
         query.hit.geom_id = INVALID_ID;
         query.hit.prim_id = INVALID_ID;
         query.hit.inst_id = INVALID_ID;
-        record(|log| log.intersect.push(*ray));
         // SAFETY: `query` is a 16-byte-aligned RTCRayHit; NULL arguments are the defaults.
         unsafe { (self.api.intersect1)(self.scene, &mut query, std::ptr::null_mut()) };
         (query.hit.prim_id, query.ray.tfar)
@@ -306,7 +311,7 @@ impl Log {
     /// Cast every logged ray again, with nothing around the calls.
     pub fn replay(&self, scene: &Scene) {
         for ray in &self.intersect {
-            scene.intersect_bare(ray);
+            scene.intersect_unrecorded(ray);
         }
         for ray in &self.occluded {
             let mut query = *ray;
@@ -318,16 +323,6 @@ impl Log {
             // SAFETY: as in `Scene::occluded16`.
             unsafe { (scene.api.occluded16)(valid, scene.scene, &mut query, std::ptr::null_mut()) };
         }
-    }
-}
-
-impl Scene {
-    fn intersect_bare(&self, ray: &Ray) {
-        let mut query = RayHit { ray: *ray, hit: Hit::default() };
-        query.hit.geom_id = INVALID_ID;
-        query.hit.prim_id = INVALID_ID;
-        // SAFETY: as in `intersect`.
-        unsafe { (self.api.intersect1)(self.scene, &mut query, std::ptr::null_mut()) };
     }
 }
 

@@ -80,10 +80,9 @@ impl Caster {
                 self.occlusion_rays.fetch_add(occlusion_rays, Ordering::Relaxed);
             }
             if embree::recording() {
+                // every Embree call runs on the pool's threads
                 let logs = self.pool.broadcast(|_| embree::take_log());
-                let mut recorded = RECORDED.lock().unwrap();
-                recorded.extend(logs);
-                recorded.push(embree::take_log());
+                RECORDED.lock().unwrap().extend(logs);
             }
             result
         })
