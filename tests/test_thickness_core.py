@@ -63,8 +63,12 @@ def test_the_walk_gives_points_by_distance_then_index():
     grid = np.stack(np.meshgrid(*[np.arange(-3.0, 4.0)] * 3, indexing="ij"), -1).reshape(-1, 3)
     rng = np.random.default_rng(3)
     points = grid[rng.permutation(len(grid))] * 0.125
+    # duplicates, and a query on them: whole shells at one distance, some at distance 0
+    points = np.vstack([points, points[:40], points[:5]])
     tree = _core.PointTree(np.ascontiguousarray(points))
-    for query in ([0.0, 0.0, 0.0], [0.0625, 0.0, 0.0], [0.3, -0.2, 0.05], [5.0, 5.0, 5.0]):
+    queries = ([0.0, 0.0, 0.0], [0.0625, 0.0, 0.0], [0.3, -0.2, 0.05], [5.0, 5.0, 5.0],
+               points[0])
+    for query in queries:
         offsets = points - query
         squared = (offsets[:, 0] ** 2 + offsets[:, 2] ** 2) + offsets[:, 1] ** 2
         expected = np.lexsort((np.arange(len(points)), squared))

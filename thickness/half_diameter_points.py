@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from .cone_directions import cone_draws, directions_from_draws
+from .cone_directions import cone_draws
 from .facet_frames import tangent_frames
 
 
@@ -44,10 +44,10 @@ def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, i
 
     def minimum_length(active, angle):
         lam, theta = cone_draws(len(active), rays, angle, rng)
-        directions = directions_from_draws(
-            N[active], (frames[0][active], frames[1][active]), lam, theta
+        shortest = caster.cone_minimum_local(
+            P_local[active], N[active], (frames[0][active], frames[1][active]), lam, theta,
+            facets[active],
         )
-        shortest = caster.cone_minimum_local(P_local[active], directions, facets[active])
         return np.minimum(shortest, normal_length[active]) * caster.diagonal
 
     active = np.arange(len(P))

@@ -154,25 +154,34 @@ class RayCaster:
         limit = np.full(count, UNLIMITED) if limit is None else _values(limit, count)
         return self.core.first_hit(origins, directions, ignore, limit)
 
-    def cone_minimum_local(self, origins, directions, ignore):
-        """Shortest first hit (local length) of each origin's bundle of rays, unlimited.
+    def cone_minimum_local(self, origins, normals, frames, lam, theta, ignore):
+        """Shortest first hit (local length) of each origin's cone of rays, unlimited.
+
+        The rays are those :func:`thickness.cone_directions.directions_from_draws` makes of
+        the same arguments, built in the core one by one with the same arithmetic.
 
         Parameters
         ----------
         origins : (n, 3) float
-        directions : (n, r, 3) float
-            ``r`` unit directions per origin.
+        normals : (n, 3) float
+            Unit cone axes.
+        frames : tuple of two (n, 3) float
+            Their tangents ``(x, y)``.
+        lam, theta : (n, r) float
+            The draws of :func:`thickness.cone_directions.cone_draws`, ``r`` rays per origin.
         ignore : (n,) int
 
         Returns
         -------
         (n,) float64
-            ``inf`` where every ray of the bundle misses.
+            ``inf`` where every ray of the cone misses.
         """
-        origins = _rows(origins)
-        rays = directions.shape[1]
+        x, y = frames
         return self.core.cone_minimum(
-            origins, _rows(directions.reshape(-1, 3)), _facets(ignore, len(origins)), rays
+            _rows(origins), _rows(normals), _rows(x), _rows(y),
+            np.ascontiguousarray(lam, dtype=np.float64),
+            np.ascontiguousarray(theta, dtype=np.float64),
+            _facets(ignore, len(origins)),
         )
 
     def segments_clear_local(self, origins, offsets, ignore=None):

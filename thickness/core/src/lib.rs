@@ -52,6 +52,16 @@ fn slice<'a, T: numpy::Element>(array: &'a PyReadonlyArray1<'_, T>, name: &str, 
     Ok(values)
 }
 
+/// `n + lam (cos(theta) x + sin(theta) y)` divided by its norm, in numpy's order of
+/// operations (the norm's squares summed `(x0 + x1) + x2`, as `numpy.add.reduce` does).
+#[inline]
+fn cone_direction(n: &[f64; 3], x: &[f64; 3], y: &[f64; 3], lam: f64, theta: f64) -> [f64; 3] {
+    let (c, s) = (theta.cos(), theta.sin());
+    let d: [f64; 3] = std::array::from_fn(|a| n[a] + lam * (c * x[a] + s * y[a]));
+    let norm = ((d[0] * d[0] + d[1] * d[1]) + d[2] * d[2]).sqrt();
+    d.map(|v| v / norm)
+}
+
 /// Load Embree 4 from the shared library at `path`.
 #[pyfunction]
 fn load_embree(path: &str) -> PyResult<()> {
@@ -183,22 +193,36 @@ impl Caster {
         Ok((PyArray1::from_vec(py, length), PyArray1::from_vec(py, facet)))
     }
 
-    /// The shortest first hit (local length) of each sample's `rays` consecutive rays,
-    /// `directions` holding `rays` rows per row of `origins`; no length limit.
+    /// The shortest first hit (local length) of each sample's cone of rays, no length limit.
+    ///
+    /// Ray `j` of sample `i` is `n + lam (cos(theta) x + sin(theta) y)`, normalised, with
+    /// `lam[i, j]`, `theta[i, j]` and the frame `(n, x, y)` of sample `i`: the arithmetic of
+    /// `thickness.cone_directions.directions_from_draws`, step for step.
+    #[allow(clippy::too_many_arguments)]
     fn cone_minimum<'py>(
         &self,
         py: Python<'py>,
         origins: PyReadonlyArray2<'py, f64>,
-        directions: PyReadonlyArray2<'py, f64>,
+        normals: PyReadonlyArray2<'py, f64>,
+        x: PyReadonlyArray2<'py, f64>,
+        y: PyReadonlyArray2<'py, f64>,
+        lam: PyReadonlyArray2<'py, f64>,
+        theta: PyReadonlyArray2<'py, f64>,
         ignore: PyReadonlyArray1<'py, i64>,
-        rays: usize,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let origins = rows3(&origins, "origins")?;
         let n = origins.len();
-        let directions = rows3(&directions, "directions")?;
-        if rays == 0 || directions.len() != n * rays {
-            return Err(PyValueError::new_err("directions must hold `rays` rows per origin"));
+        let frame = [rows3(&normals, "normals")?, rows3(&x, "x")?, rows3(&y, "y")?];
+        if frame.iter().any(|rows| rows.len() != n) {
+            return Err(PyValueError::new_err("normals, x and y must have one row per origin"));
         }
+        let rays = lam.as_array().shape()[1];
+        if rays == 0 || theta.as_array().shape() != [n, rays] || lam.as_array().shape()[0] != n {
+            return Err(PyValueError::new_err("lam and theta must both have shape (n, rays), rays >= 1"));
+        }
+        let contiguous = || PyValueError::new_err("lam and theta must be C-contiguous");
+        let lam = lam.as_slice().map_err(|_| contiguous())?;
+        let theta = theta.as_slice().map_err(|_| contiguous())?;
         let ignore = slice(&ignore, "ignore", n)?;
         let mut minimum = vec![0.0; n];
         let per_item = (RAYS_PER_ITEM / rays).max(1);
@@ -206,10 +230,11 @@ impl Caster {
             minimum.par_chunks_mut(per_item).enumerate().for_each(|(item, values)| {
                 for (i, value) in values.iter_mut().enumerate() {
                     let sample = item * per_item + i;
-                    *value = (0..rays)
+                    let [normal, x, y] = [frame[0][sample], frame[1][sample], frame[2][sample]];
+                    *value = (sample * rays..(sample + 1) * rays)
                         .map(|ray| {
-                            let d = &directions[sample * rays + ray];
-                            core.first_hit(&origins[sample], d, ignore[sample], 1e30).0
+                            let d = cone_direction(&normal, &x, &y, lam[ray], theta[ray]);
+                            core.first_hit(&origins[sample], &d, ignore[sample], 1e30).0
                         })
                         .fold(f64::INFINITY, f64::min);
                 }

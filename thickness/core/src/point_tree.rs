@@ -3,7 +3,6 @@
 //! caller asks, shell after shell, never re-queried from the start.
 
 use crate::caster::dot64;
-use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 
 /// At most this many points in a leaf.
@@ -85,56 +84,58 @@ fn build(points: &[[f64; 3]], order: &mut [u32], offset: usize, nodes: &mut Vec<
     id
 }
 
-/// A point found by a shell query, ordered by squared distance, then index.
-#[derive(Clone, Copy)]
+/// A point found by the walk, ordered by squared distance, then index. The squared
+/// distance is held as its bits: for floats >= 0 their order is the integers' order.
+#[derive(Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 struct Found {
-    key: f64,
+    key: u64,
     /// The caller's index of the point.
     index: u32,
     /// Its tree-order position.
     position: u32,
 }
 
-impl Found {
-    #[inline]
-    fn after(&self, key: f64, index: u32) -> bool {
-        self.key > key || (self.key == key && self.index > index)
-    }
+/// Every point with a key above this (key, index) pair is still to be collected.
+#[derive(Clone, Copy)]
+struct Lower {
+    key: u64,
+    index: u32,
 }
 
-impl PartialEq for Found {
-    fn eq(&self, other: &Self) -> bool {
-        self.cmp(other) == Ordering::Equal
-    }
-}
-impl Eq for Found {}
-impl PartialOrd for Found {
-    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
-        Some(self.cmp(other))
-    }
-}
-impl Ord for Found {
-    fn cmp(&self, other: &Self) -> Ordering {
-        self.key.total_cmp(&other.key).then(self.index.cmp(&other.index))
+impl Found {
+    #[inline]
+    fn after(&self, lower: Lower) -> bool {
+        self.key > lower.key || (self.key == lower.key && self.index > lower.index)
     }
 }
 
 /// One query's walk, reusable across queries (its buffers keep their allocations).
 ///
-/// The points come in shells: each refill is a k-nearest query for the next `batch`
-/// points after the last one given (by squared distance, then index), which skips every
-/// node whose farthest corner is nearer than that last point, and the batch doubles
-/// each time, so a long walk costs a few k-nearest queries, never a re-query from the start.
+/// The first shell is the exact `first_batch` nearest points (a k-nearest query). Every
+/// later one collects the points of a spherical shell beyond all points collected so far,
+/// its outer radius extrapolated from the count inside the inner one (grown until it holds
+/// enough), and hands them out sorted, the surplus kept for the next shell; nodes outside
+/// the shell are skipped, so a long walk never repeats a query from the start. Each shell
+/// asks for twice the points of the one before.
 #[derive(Default)]
 pub struct Walk {
     query: [f64; 3],
     shell: Vec<Found>,
     cursor: usize,
-    last: Option<(f64, u32)>,
+    /// Collected but not yet handed out, unsorted; all after `shell`.
+    pending: Vec<Found>,
+    /// Points collected: handed out, in `shell` or in `pending`.
+    collected: usize,
+    /// Every point with a key up to this one has been collected (`None`: only the first
+    /// shell has, up to its last point).
+    covered: Option<u64>,
+    last: Option<Lower>,
+    /// The key of the nearest point.
+    nearest: u64,
     batch: usize,
     exhausted: bool,
     best: BinaryHeap<Found>,
-    stack: Vec<(u32, f64)>,
+    stack: Vec<(u32, u64)>,
 }
 
 /// A point as the walk gives it: the caller's index, its offset from the query and the
@@ -150,7 +151,10 @@ impl Walk {
     pub fn start(&mut self, query: [f64; 3], first_batch: usize) {
         self.query = query;
         self.shell.clear();
+        self.pending.clear();
         self.cursor = 0;
+        self.collected = 0;
+        self.covered = None;
         self.last = None;
         self.batch = first_batch.max(1);
         self.exhausted = false;
@@ -159,24 +163,26 @@ impl Walk {
     /// The next nearest point, `None` once every point has been given.
     pub fn next(&mut self, tree: &PointTree) -> Option<Neighbour> {
         if self.cursor == self.shell.len() {
-            if self.exhausted {
-                return None;
+            if self.last.is_none() {
+                self.first_shell(tree);
+            } else {
+                self.next_shell(tree);
             }
-            self.refill(tree);
             if self.shell.is_empty() {
                 return None;
             }
         }
         let found = self.shell[self.cursor];
         self.cursor += 1;
+        self.last = Some(Lower { key: found.key, index: found.index });
         let p = &tree.points[found.position as usize];
         let q = &self.query;
         let offset = [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
-        Some(Neighbour { index: found.index as usize, offset, squared: found.key })
+        Some(Neighbour { index: found.index as usize, offset, squared: f64::from_bits(found.key) })
     }
 
-    /// The next `batch` points after `last`, sorted, into `shell`.
-    fn refill(&mut self, tree: &PointTree) {
+    /// The exact `batch` nearest points (a k-nearest query), sorted, into `shell`.
+    fn first_shell(&mut self, tree: &PointTree) {
         let q = self.query;
         let wanted = self.batch;
         self.batch = self.batch.saturating_mul(2);
@@ -190,22 +196,9 @@ impl Walk {
                 continue;
             }
             let node = &tree.nodes[id as usize];
-            if let Some((last_key, _)) = self.last {
-                if farthest_distance(node, &q) < last_key {
-                    continue; // every point of it has been given
-                }
-            }
             if node.left == 0 {
                 for position in node.start..node.end {
-                    let p = &tree.points[position as usize];
-                    let offset = [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
-                    let found =
-                        Found { key: squared(&offset), index: tree.index[position as usize], position };
-                    if let Some((last_key, last_index)) = self.last {
-                        if !found.after(last_key, last_index) {
-                            continue;
-                        }
-                    }
+                    let found = tree.found(position, &q);
                     if self.best.len() < wanted {
                         self.best.push(found);
                     } else if found < *self.best.peek().unwrap() {
@@ -213,33 +206,118 @@ impl Walk {
                     }
                 }
             } else {
-                let left = box_distance(&tree.nodes[node.left as usize], &q);
-                let right = box_distance(&tree.nodes[node.right as usize], &q);
-                // the nearer child on top of the stack, visited first
-                if left <= right {
-                    self.stack.push((node.right, right));
-                    self.stack.push((node.left, left));
-                } else {
-                    self.stack.push((node.left, left));
-                    self.stack.push((node.right, right));
-                }
+                self.push_children(tree, node, &q);
             }
         }
         self.shell.clear();
         self.shell.extend(self.best.drain());
         self.shell.sort_unstable();
         self.cursor = 0;
+        self.collected = self.shell.len();
+        self.nearest = self.shell.first().map_or(0, |found| found.key);
         self.exhausted = self.shell.len() < wanted;
-        if let Some(last) = self.shell.last() {
-            self.last = Some((last.key, last.index));
+        if self.shell.is_empty() {
+            self.last = Some(Lower { key: 0, index: 0 });
+        }
+    }
+
+    /// The next `batch` points after those handed out, sorted, into `shell`.
+    fn next_shell(&mut self, tree: &PointTree) {
+        let wanted = self.batch;
+        self.batch = self.batch.saturating_mul(2);
+        while self.pending.len() < wanted && !self.exhausted {
+            let lower = match self.covered {
+                Some(key) => Lower { key, index: u32::MAX },
+                None => self.last.unwrap(),
+            };
+            let upper = self.outer_radius(tree, lower, wanted - self.pending.len());
+            self.collect(tree, lower, upper);
+            self.covered = Some(upper);
+            self.exhausted = self.collected == tree.len();
+        }
+        self.shell.clear();
+        if self.pending.len() > wanted {
+            self.pending.select_nth_unstable(wanted);
+            self.shell.extend(self.pending.drain(..wanted));
+        } else {
+            self.shell.append(&mut self.pending);
+        }
+        self.shell.sort_unstable();
+        self.cursor = 0;
+    }
+
+    /// Squared radius (as bits) of a shell beyond `lower` expected to hold `more` points.
+    ///
+    /// The cloud lies at some depth below the query: on a sheet at distance `r0`, the
+    /// count within `r` grows as `r^2 - r0^2`, extrapolated from the count inside the inner
+    /// radius (with a quarter to spare), and at least a tenth further out.
+    fn outer_radius(&self, tree: &PointTree, lower: Lower, more: usize) -> u64 {
+        let inner = f64::from_bits(lower.key);
+        let nearest = f64::from_bits(self.nearest);
+        let target = (self.collected + more) as f64 * 1.25;
+        let outer = if inner > nearest {
+            nearest + (inner - nearest) * (target / self.collected.max(1) as f64)
+        } else {
+            // every point so far at one distance: start from the cloud's extent
+            let extent = farthest_distance(&tree.nodes[0], &self.query);
+            inner + (extent - inner) * (more as f64 / tree.len() as f64).min(1.0)
+        };
+        // always outwards
+        outer.max(inner * 1.1).to_bits().max(lower.key.saturating_add(1))
+    }
+
+    /// Push every point with a key after `lower` and at most `upper` into `pending`.
+    fn collect(&mut self, tree: &PointTree, lower: Lower, upper: u64) {
+        let q = self.query;
+        self.stack.clear();
+        self.stack.push((0, box_distance(&tree.nodes[0], &q)));
+        while let Some((id, nearest)) = self.stack.pop() {
+            let node = &tree.nodes[id as usize];
+            if nearest > upper || farthest_distance(node, &q).to_bits() < lower.key {
+                continue; // outside the shell
+            }
+            if node.left == 0 {
+                for position in node.start..node.end {
+                    let found = tree.found(position, &q);
+                    if found.key <= upper && found.after(lower) {
+                        self.pending.push(found);
+                        self.collected += 1;
+                    }
+                }
+            } else {
+                self.push_children(tree, node, &q);
+            }
+        }
+    }
+
+    /// Push a node's children, the nearer on top (visited first).
+    #[inline]
+    fn push_children(&mut self, tree: &PointTree, node: &Node, q: &[f64; 3]) {
+        let left = box_distance(&tree.nodes[node.left as usize], q);
+        let right = box_distance(&tree.nodes[node.right as usize], q);
+        if left <= right {
+            self.stack.push((node.right, right));
+            self.stack.push((node.left, left));
+        } else {
+            self.stack.push((node.left, left));
+            self.stack.push((node.right, right));
         }
     }
 }
 
-/// Squared distance from `q` to the node's box, never above that of any point inside it
-/// (float subtraction, squaring and addition are monotone).
+impl PointTree {
+    #[inline]
+    fn found(&self, position: u32, q: &[f64; 3]) -> Found {
+        let p = &self.points[position as usize];
+        let offset = [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
+        Found { key: squared(&offset).to_bits(), index: self.index[position as usize], position }
+    }
+}
+
+/// Squared distance from `q` to the node's box (as bits), never above that of any point
+/// inside it (float subtraction, squaring and addition are monotone).
 #[inline]
-fn box_distance(node: &Node, q: &[f64; 3]) -> f64 {
+fn box_distance(node: &Node, q: &[f64; 3]) -> u64 {
     let mut gap = [0.0; 3];
     for axis in 0..3 {
         gap[axis] = if q[axis] < node.lower[axis] {
@@ -250,7 +328,7 @@ fn box_distance(node: &Node, q: &[f64; 3]) -> f64 {
             0.0
         };
     }
-    squared(&gap)
+    squared(&gap).to_bits()
 }
 
 /// Squared distance from `q` to the node's farthest corner, never below that of any point
