@@ -3,7 +3,6 @@
 //! caller asks, shell after shell, never re-queried from the start.
 
 use crate::caster::dot64;
-use std::collections::BinaryHeap;
 
 /// At most this many points in a leaf.
 const LEAF_SIZE: usize = 8;
@@ -134,7 +133,6 @@ pub struct Walk {
     nearest: u64,
     batch: usize,
     exhausted: bool,
-    best: BinaryHeap<Found>,
     stack: Vec<(u32, u64)>,
 }
 
@@ -182,41 +180,53 @@ impl Walk {
     }
 
     /// The exact `batch` nearest points (a k-nearest query), sorted, into `shell`.
+    ///
+    /// Candidates nearer than the current `batch`-th are gathered unsorted; whenever twice
+    /// `batch` have gathered, a selection keeps the `batch` nearest and tightens the bound
+    /// (cheaper than a heap at the k of the paper, which run to thousands).
     fn first_shell(&mut self, tree: &PointTree) {
         let q = self.query;
         let wanted = self.batch;
         self.batch = self.batch.saturating_mul(2);
-        self.best.clear();
+        let shell = &mut self.shell;
+        shell.clear();
+        let mut bound: Option<Found> = None;
         self.stack.clear();
         if !tree.nodes.is_empty() {
             self.stack.push((0, box_distance(&tree.nodes[0], &q)));
         }
         while let Some((id, nearest)) = self.stack.pop() {
-            if self.best.len() == wanted && nearest > self.best.peek().unwrap().key {
+            if bound.is_some_and(|bound| nearest > bound.key) {
                 continue;
             }
             let node = &tree.nodes[id as usize];
             if node.left == 0 {
                 for position in node.start..node.end {
                     let found = tree.found(position, &q);
-                    if self.best.len() < wanted {
-                        self.best.push(found);
-                    } else if found < *self.best.peek().unwrap() {
-                        *self.best.peek_mut().unwrap() = found;
+                    if bound.is_none_or(|bound| found < bound) {
+                        shell.push(found);
                     }
                 }
+                if shell.len() >= 2 * wanted {
+                    shell.select_nth_unstable(wanted - 1);
+                    shell.truncate(wanted);
+                    bound = Some(shell[wanted - 1]);
+                }
             } else {
-                self.push_children(tree, node, &q);
+                let (left, right) = (node.left, node.right);
+                push_children(&mut self.stack, tree, left, right, &q);
             }
         }
-        self.shell.clear();
-        self.shell.extend(self.best.drain());
-        self.shell.sort_unstable();
+        if shell.len() > wanted {
+            shell.select_nth_unstable(wanted - 1);
+            shell.truncate(wanted);
+        }
+        shell.sort_unstable();
         self.cursor = 0;
-        self.collected = self.shell.len();
-        self.nearest = self.shell.first().map_or(0, |found| found.key);
-        self.exhausted = self.shell.len() < wanted;
-        if self.shell.is_empty() {
+        self.collected = shell.len();
+        self.nearest = shell.first().map_or(0, |found| found.key);
+        self.exhausted = shell.len() < wanted;
+        if shell.is_empty() {
             self.last = Some(Lower { key: 0, index: 0 });
         }
     }
@@ -285,23 +295,24 @@ impl Walk {
                     }
                 }
             } else {
-                self.push_children(tree, node, &q);
+                let (left, right) = (node.left, node.right);
+                push_children(&mut self.stack, tree, left, right, &q);
             }
         }
     }
+}
 
-    /// Push a node's children, the nearer on top (visited first).
-    #[inline]
-    fn push_children(&mut self, tree: &PointTree, node: &Node, q: &[f64; 3]) {
-        let left = box_distance(&tree.nodes[node.left as usize], q);
-        let right = box_distance(&tree.nodes[node.right as usize], q);
-        if left <= right {
-            self.stack.push((node.right, right));
-            self.stack.push((node.left, left));
-        } else {
-            self.stack.push((node.left, left));
-            self.stack.push((node.right, right));
-        }
+/// Push a node's children on `stack`, the nearer on top (visited first).
+#[inline]
+fn push_children(stack: &mut Vec<(u32, u64)>, tree: &PointTree, left: u32, right: u32, q: &[f64; 3]) {
+    let left_distance = box_distance(&tree.nodes[left as usize], q);
+    let right_distance = box_distance(&tree.nodes[right as usize], q);
+    if left_distance <= right_distance {
+        stack.push((right, right_distance));
+        stack.push((left, left_distance));
+    } else {
+        stack.push((left, left_distance));
+        stack.push((right, right_distance));
     }
 }
 
