@@ -103,6 +103,11 @@ def test_packets_and_the_walk_match_the_sequential_loop(k, d_max):
     assert (got_j == 0).any() and (k == 1 or got_j.max() > 1)
 
 
+def test_the_installed_core_is_an_optimised_build():
+    # setuptools-rust builds editable installs in debug unless pyproject.toml says otherwise
+    assert _core.OPTIMIZED, "reinstall with pip install -e .: the core was built in debug mode"
+
+
 def test_a_missing_embreex_is_named(monkeypatch):
     def not_installed(name):
         raise importlib.metadata.PackageNotFoundError(name)

@@ -411,5 +411,7 @@ fn _core(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(replay_recorded, module)?)?;
     module.add_class::<Caster>()?;
     module.add_class::<PointTree>()?;
+    // an editable install once built the core unoptimised, three to four times slower
+    module.add("OPTIMIZED", !cfg!(debug_assertions))?;
     Ok(())
 }
