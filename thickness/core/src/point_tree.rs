@@ -260,7 +260,7 @@ impl Walk {
     ///
     /// The cloud lies at some depth below the query: on a sheet at distance `r0`, the
     /// count within `r` grows as `r^2 - r0^2`, extrapolated from the count inside the inner
-    /// radius (with a quarter to spare), and at least a tenth further out.
+    /// radius (with a quarter to spare); the squared radius grows by at least a tenth.
     fn outer_radius(&self, tree: &PointTree, lower: Lower, more: usize) -> u64 {
         let inner = f64::from_bits(lower.key);
         let nearest = f64::from_bits(self.nearest);
