@@ -2,9 +2,10 @@
 
 ``tests/data/numpy_path_seed0.npz`` holds the results of the numpy implementation (commit
 941a7e7, the last before the core) at seed 0 on four meshes; the core must give the same
-arrays: bitwise for delta_SDF and for the half-diameter cloud, within 1e-12 relative for t,
-whose sum of squared distances the numpy path added up block by block (pairwise) and the
-core adds up point by point.
+arrays: bitwise for delta_SDF, within 1e-12 relative for t, whose sum of squared distances
+the numpy path added up block by block (pairwise) and the core adds up point by point. The
+cone rays the core builds from numpy's draws give, bit for bit, the first hits of numpy's own
+directions, so the half-diameter cloud is numpy's too.
 """
 
 import importlib.metadata
@@ -56,6 +57,31 @@ def test_the_core_gives_the_numpy_paths_arrays(name, numpy_path, request):
     for key in ("t", "t_vertex"):
         np.testing.assert_array_equal(np.isnan(got[key]), np.isnan(expected[key]))
         np.testing.assert_allclose(got[key], expected[key], rtol=1e-12, atol=0)
+
+
+@pytest.mark.parametrize("name", ["torus", "noisy_torus"])
+def test_cone_rays_built_in_the_core_are_numpys_to_the_bit(name):
+    # the core builds each cone ray from the draws; one ulp off in a direction moves the
+    # plane distance of its hit, so equal minima mean equal directions
+    from thickness.cone_directions import cone_draws, directions_from_draws
+    from thickness.facet_frames import facet_frames, tangent_frames
+
+    V, F = _mesh(name)
+    rng = np.random.default_rng(11)
+    with RayCaster(V, F) as caster:
+        centroids, inward, _, _ = facet_frames(V, F, caster.diagonal)
+        origins = caster.local(centroids)
+        frames = tangent_frames(inward)
+        facets = np.arange(len(F))
+        lam, theta = cone_draws(len(F), 5, 25.0, rng)
+        got = caster.cone_minimum_local(origins, inward, frames, lam, theta, facets)
+        directions = directions_from_draws(inward, frames, lam, theta)
+        lengths, _ = caster.first_hit_local(
+            np.repeat(origins, 5, axis=0), directions.reshape(-1, 3), np.repeat(facets, 5)
+        )
+    expected = lengths.reshape(-1, 5).min(axis=1)
+    assert np.isfinite(expected).mean() > 0.99
+    np.testing.assert_array_equal(got, expected)
 
 
 def test_the_walk_gives_points_by_distance_then_index():

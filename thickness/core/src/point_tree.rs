@@ -208,8 +208,7 @@ impl Walk {
                     }
                 }
                 if shell.len() >= 2 * wanted {
-                    shell.select_nth_unstable(wanted - 1);
-                    shell.truncate(wanted);
+                    keep_nearest(shell, wanted);
                     bound = Some(shell[wanted - 1]);
                 }
             } else {
@@ -217,10 +216,7 @@ impl Walk {
                 push_children(&mut self.stack, tree, left, right, &q);
             }
         }
-        if shell.len() > wanted {
-            shell.select_nth_unstable(wanted - 1);
-            shell.truncate(wanted);
-        }
+        keep_nearest(shell, wanted);
         shell.sort_unstable();
         self.cursor = 0;
         self.collected = shell.len();
@@ -299,6 +295,15 @@ impl Walk {
                 push_children(&mut self.stack, tree, left, right, &q);
             }
         }
+    }
+}
+
+/// Keep the `count` nearest of `found` (unsorted, the `count`-th last), drop the rest.
+#[inline]
+fn keep_nearest(found: &mut Vec<Found>, count: usize) {
+    if found.len() > count {
+        found.select_nth_unstable(count - 1);
+        found.truncate(count);
     }
 }
 
