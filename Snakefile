@@ -4,9 +4,9 @@
 #   snakemake --cores 2 --configfile config/smoke.yaml    # the whole DAG in miniature
 #   snakemake --cores 2 --configfile config/real.yaml     # + the real meshes of ../shared/meshes
 #
-# Data flow: shapes -> distorted meshes -> seeded runs -> metrics tables -> figures -> report,
-# with each stage's rules beside its code (analytic/, distortions/, thickness/, metrics/,
-# reports/). Outputs go to results/ (git-ignored).
+# Data flow: shapes -> distorted meshes -> seeded runs -> segmentations -> metrics tables ->
+# figures -> report, with each stage's rules beside its code (analytic/, distortions/,
+# thickness/, segmentation/, metrics/, reports/). Outputs go to results/ (git-ignored).
 
 import datetime
 import os
@@ -64,7 +64,7 @@ METHODS = list(config["methods"])
 ABLATION_VARIANTS = list(config["ablation"]["variants"])
 ESTIMATED = list(dict.fromkeys(METHODS + ABLATION_VARIANTS))
 CODE = {stage: source_hash(ROOT / stage) for stage in
-        ("analytic", "distortions", "thickness", "metrics", "reports")}
+        ("analytic", "distortions", "thickness", "segmentation", "metrics", "reports")}
 
 
 wildcard_constraints:
@@ -87,6 +87,7 @@ onstart:
 include: "analytic/rules.smk"
 include: "distortions/rules.smk"
 include: "thickness/rules.smk"
+include: "segmentation/rules.smk"
 include: "metrics/rules.smk"
 include: "reports/rules.smk"
 

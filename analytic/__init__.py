@@ -4,6 +4,10 @@ This is the first stage of the data flow (analytic -> distortions -> thickness -
 reports); it imports from no other package of the project.
 """
 
+from .articulated_figure import articulated_figure
+from .articulated_figure_parts import articulated_figure_parts
+from .articulated_figure_pose import articulated_figure_pose
+from .articulated_figure_thickness import articulated_figure_thickness
 from .atomic_output import atomic_output
 from .bounding_box_diagonal import bounding_box_diagonal
 from .check_mesh import MeshError, check_mesh, is_closed, signed_volume
@@ -17,6 +21,10 @@ from .torus import torus, torus_thickness
 __all__ = [
     "SHAPES",
     "MeshError",
+    "articulated_figure",
+    "articulated_figure_parts",
+    "articulated_figure_pose",
+    "articulated_figure_thickness",
     "atomic_output",
     "bounding_box_diagonal",
     "check_mesh",

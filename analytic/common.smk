@@ -14,3 +14,5 @@ def mesh_spec(wildcards):
     if "files" in spec:
         spec["files"] = [os.path.relpath(f) for f in spec["files"]]
     return spec
+#: Analytic meshes with ground-truth parts (per-facet labels, for the segmentation metrics).
+WITH_PARTS = [m for m in ANALYTIC if MESHES[m]["shape"] == "articulated_figure"]

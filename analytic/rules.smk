@@ -46,3 +46,18 @@ rule mesh_table:
         "results/logs/tables/meshes.log",
     script:
         "mesh_table.py"
+
+
+rule analytic_parts:
+    input:
+        mesh="results/meshes/{mesh}/reference.ply",
+    output:
+        "results/truth/{mesh}.parts.npy",
+    wildcard_constraints:
+        mesh=alternatives(WITH_PARTS),
+    params:
+        code=CODE["analytic"],
+    log:
+        "results/logs/meshes/{mesh}.parts.log",
+    script:
+        "reference_parts.py"

@@ -1,10 +1,12 @@
 """Build an analytic shape by name, as the workflow's config names them."""
 
+from .articulated_figure import articulated_figure
 from .ellipsoid import ellipsoid
 from .sphere import sphere
 from .torus import torus
 
-SHAPES = {"sphere": sphere, "torus": torus, "ellipsoid": ellipsoid}
+SHAPES = {"sphere": sphere, "torus": torus, "ellipsoid": ellipsoid,
+          "articulated_figure": articulated_figure}
 
 
 def make_shape(shape, **parameters):
@@ -12,9 +14,10 @@ def make_shape(shape, **parameters):
 
     Parameters
     ----------
-    shape : {"sphere", "torus", "ellipsoid"}
+    shape : {"sphere", "torus", "ellipsoid", "articulated_figure"}
     **parameters
-        Keyword arguments of :func:`sphere`, :func:`torus` or :func:`ellipsoid`.
+        Keyword arguments of :func:`sphere`, :func:`torus`, :func:`ellipsoid` or
+        :func:`articulated_figure` (which has no shape parameters, only its resolution).
 
     Returns
     -------

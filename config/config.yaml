@@ -28,6 +28,9 @@ analytic:
   cigar:   {shape: ellipsoid, params: {a: 0.2, b: 0.2, c: 1.0}, resolution: {n_lon: 100, n_lat: 100}}
   plate:   {shape: ellipsoid, params: {a: 1.0, b: 0.2, c: 1.0}, resolution: {n_lon: 100, n_lat: 100}}
   general: {shape: ellipsoid, params: {a: 0.5, b: 0.8, c: 1.0}, resolution: {n_lon: 100, n_lat: 100}}
+  # capsules joined by a boolean union and remeshed (analytic/articulated_figure.py): radii
+  # 0.04 to 0.40, exact thickness away from the joints, ground-truth parts, skinned poses
+  figure:  {shape: articulated_figure, params: {}, resolution: {n_torso: 84, n_tail: 16}}
 
 # 81 ellipsoids (lambda, mu, 1); cigar, plate and general are three of them, made once.
 # mirror: (lambda, mu, 1) and (mu, lambda, 1) are the same mesh turned 90 degrees about z
@@ -42,11 +45,11 @@ ellipsoid_grid:
 meshes: {}
 pose_sets: {}
 
-benchmark_meshes: [sphere, torus, cigar, plate, general]
+benchmark_meshes: [sphere, torus, cigar, plate, general, figure]
 distortion_seed: 0
 distortions:
   noise: {levels: [0.0001, 0.0005, 0.001, 0.005, 0.01, 0.02]}
-  smoothing: {levels: [1, 2, 5, 10, 20]}
+  smoothing: {levels: [1, 2, 5, 10, 20, 50]}
   soup: {levels: [0, 0.1, 0.2, 0.3, 0.4, 0.5]}
   simplification: {levels: [0.9, 0.5, 0.25, 0.1, 0.05, 0.01]}
   remeshing: {levels: [0.5, 1, 2]}
@@ -54,6 +57,7 @@ distortions:
   scaling: {levels: [0.001, 0.1, 10, 1000]}
   rigid: {levels: [30, 90]}
   pose: {levels: [15, 30, 60, 90], meshes: [cigar]}
+  skeletal_pose: {levels: [20, 40, 60], meshes: [figure]}
 
 figures:
   sphere: sphere
@@ -62,3 +66,15 @@ figures:
   closeup_mesh: general
   closeup: {}
   remeshing: quad_remeshing
+  k_sweep: {mesh: figure, k: [5, 50, 500, 5000], n: 100000}
+  poses: {mesh: figure, distortion: skeletal_pose}
+
+# Section 5.4: segmentation as in CGAL, from each method's per-facet mean. Figure 17 segments
+# the figure clean and with 3% noise; Figure 18 every smoothing and simplification level of
+# the benchmark meshes; the figure's segmentations are scored against its parts.
+segmentation:
+  clusters: 5
+  smoothing_lambda: 0.26
+  distortions: [smoothing, simplification]
+  figure: {mesh: figure, noise: 0.03}
+  parts_mesh: figure

@@ -8,7 +8,7 @@ additionalProperties: false
 definitions:
   resolution:
     type: object
-    description: Mesh resolution keywords of the shape's builder (sphere/ellipsoid n_lon, n_lat; torus n_u, n_v).
+    description: Mesh resolution keywords of the shape's builder (sphere/ellipsoid n_lon, n_lat; torus n_u, n_v; articulated_figure n_torso, n_tail, iterations).
     additionalProperties: {type: integer, minimum: 3}
     default: {}
 properties:
@@ -109,10 +109,10 @@ properties:
       additionalProperties: false
       required: [shape, params]
       properties:
-        shape: {enum: [sphere, torus, ellipsoid], description: Analytic shape.}
+        shape: {enum: [sphere, torus, ellipsoid, articulated_figure], description: Analytic shape.}
         params:
           type: object
-          description: "sphere: radius; torus: R, r; ellipsoid: a, b, c."
+          description: "sphere: radius; torus: R, r; ellipsoid: a, b, c; articulated_figure: none ({})."
           additionalProperties: {type: number, exclusiveMinimum: 0}
         resolution: {$ref: "#/definitions/resolution"}
   ellipsoid_grid:
@@ -184,3 +184,39 @@ properties:
         additionalProperties: {type: string}
       closeup_mesh: {type: string, default: general, description: Default mesh of the local-error panels.}
       remeshing: {type: string, default: quad_remeshing, description: "Distortion of Figure 16's coloured mesh and of the summary's remeshing rows (quad_remeshing: the paper's route through quads)."}
+      k_sweep:
+        type: object
+        description: "Figure 5: t on one mesh for each k at one cloud size n (one run, seed 0)."
+        additionalProperties: false
+        default: {}
+        properties:
+          mesh: {type: string, default: general, description: The mesh.}
+          k: {type: array, items: {type: integer, minimum: 1}, minItems: 1, default: [5, 50, 500, 5000], description: "Neighbours of Algorithm 3, one panel each (the paper: 5, 50, 500, 5000)."}
+          n: {type: integer, minimum: 100, default: 100000, description: "Surface samples of the cloud (n_tilde is set so that Eq. 10 gives n; the paper: 1e5)."}
+      poses:
+        type: object
+        description: "Figure 10: the reference and every pose of one pose distortion of one mesh (it must be benchmarked with that distortion)."
+        additionalProperties: false
+        default: {}
+        properties:
+          mesh: {type: string, default: cigar, description: The mesh.}
+          distortion: {type: string, default: pose, description: "A pose distortion (pose, skeletal_pose, or pose_set for a config's pose_sets)."}
+  segmentation:
+    type: object
+    description: "Section 5.4: segmentation from each method's per-facet mean (soft clustering and a k-way graph cut, as CGAL's segmentation_from_sdf_values): Figures 17 and 18, segmentation.csv."
+    additionalProperties: false
+    default: {}
+    properties:
+      clusters: {type: integer, minimum: 1, default: 5, description: "Gaussian mixture components (CGAL's number_of_clusters)."}
+      smoothing_lambda: {type: number, minimum: 0, default: 0.26, description: "Weight of the graph cut's smoothness term (CGAL's smoothing_lambda)."}
+      seed: {type: integer, minimum: 0, default: 0, description: Seed of the mixture's initialisation.}
+      distortions: {type: array, items: {type: string}, default: [smoothing, simplification], description: "Figure 18: distortions whose benchmark meshes are segmented at every level (the paper: smoothing and simplification)."}
+      figure:
+        type: object
+        description: "Figure 17: the mesh segmented clean and with noise (its own noise level, outside the noise benchmark)."
+        additionalProperties: false
+        default: {}
+        properties:
+          mesh: {type: string, default: general, description: The mesh.}
+          noise: {type: number, exclusiveMinimum: 0, default: 0.03, description: "Noise level s, a fraction of the bounding-box diagonal (the paper: 3%)."}
+      parts_mesh: {type: [string, "null"], default: null, description: "An articulated_figure mesh whose segmentations are scored against its ground-truth parts (Rand index) under every distortion it is benchmarked with; null: none."}

@@ -9,6 +9,7 @@ analytic:
   cigar:   {shape: ellipsoid, params: {a: 0.2, b: 0.2, c: 1.0}, resolution: {n_lon: 40, n_lat: 40}}
   plate:   {shape: ellipsoid, params: {a: 1.0, b: 0.2, c: 1.0}, resolution: {n_lon: 40, n_lat: 40}}
   general: {shape: ellipsoid, params: {a: 0.5, b: 0.8, c: 1.0}, resolution: {n_lon: 40, n_lat: 40}}
+  figure:  {shape: articulated_figure, params: {}, resolution: {n_torso: 36, n_tail: 8, iterations: 5}}
 ellipsoid_grid:
   lambda: [0.2, 1.0]
   mu: [0.2, 1.0]
@@ -24,6 +25,7 @@ distortions:
   scaling: {levels: [0.001, 1000]}
   rigid: {levels: [90]}
   pose: {levels: [30, 90], meshes: [cigar]}
+  skeletal_pose: {levels: [40], meshes: [figure]}
 ablation:
   meshes: [cigar]
   distortions: {noise: [0.01], simplification: [0.1]}
@@ -31,3 +33,4 @@ ablation:
 figures:
   instability_mesh: cigar
   closeup_mesh: cigar
+  k_sweep: {mesh: figure, k: [5, 50], n: 5000}

@@ -6,7 +6,9 @@ it imports from no other package of the project but :mod:`analytic`.
 Every distortion is a module of this package with one function
 ``apply(V, F, level, rng) -> (V2, F2)`` that validates ``level``, plus ``ONE_TO_ONE``
 (whether facet ``i`` of the output is facet ``i`` of the input) and ``LEVEL_LABEL`` (what the
-level means, for axis labels). Registering one is adding its module name to ``_NAMES``.
+level means, for axis labels), and optionally ``CHANGES_POSE = True`` (a new pose of the same
+shape: the pose benchmark, Figures 10 and 11). Registering one is adding its module name to
+``_NAMES``.
 """
 
 import importlib
@@ -25,6 +27,7 @@ _NAMES = (
     "scaling",
     "rigid",
     "pose",
+    "skeletal_pose",
 )
 
 
@@ -51,6 +54,33 @@ def one_to_one(name):
         False when the facets must be matched by proximity (simplification, remeshing).
     """
     return bool(_module(name).ONE_TO_ONE)
+
+
+def changes_pose(name):
+    """Whether distortion ``name`` gives a new pose of the same shape (its ``CHANGES_POSE``).
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    bool
+    """
+    return bool(getattr(_module(name), "CHANGES_POSE", False))
+
+
+def pose_distortions():
+    """The distortion names whose rows are poses: every :func:`changes_pose` one, and the
+    poses read from a config's ``pose_sets`` (:data:`distortions.plan.POSE_SET`).
+
+    Returns
+    -------
+    tuple of str
+    """
+    from .plan import POSE_SET
+
+    return tuple(n for n in _NAMES if changes_pose(n)) + (POSE_SET,)
 
 
 def level_label(name):

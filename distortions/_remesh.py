@@ -18,8 +18,13 @@ def isotropic(V, F, level):
     F = np.asarray(F, dtype=np.int64)
     meshes = pymeshlab.MeshSet()
     meshes.add_mesh(pymeshlab.Mesh(vertex_matrix=V, face_matrix=F))
+    # every parameter given: pymeshlab keeps the values of an earlier call in the same
+    # process for the ones left out (the articulated figure's build sets other ones)
     meshes.meshing_isotropic_explicit_remeshing(
-        targetlen=pymeshlab.PureValue(relative * mean_edge_length(V, F))
+        iterations=10, adaptive=False, selectedonly=False,
+        targetlen=pymeshlab.PureValue(relative * mean_edge_length(V, F)), featuredeg=30.0,
+        checksurfdist=True, maxsurfdist=pymeshlab.PercentageValue(1.0), splitflag=True,
+        collapseflag=True, swapflag=True, smoothflag=True, reprojectflag=True,
     )
     return meshes
 

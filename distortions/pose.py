@@ -6,6 +6,7 @@ from scipy.spatial.transform import Rotation
 from ._level import finite
 
 ONE_TO_ONE = True
+CHANGES_POSE = True
 LEVEL_LABEL = "bend angle (degrees) at the middle of the longest bounding-box axis"
 _RANGE = "bend angle in degrees must be a finite number"
 BLEND = 0.1

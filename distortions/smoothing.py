@@ -45,5 +45,6 @@ def apply(V, F, level, rng):
         return V.copy(), F.copy()
     meshes = pymeshlab.MeshSet()
     meshes.add_mesh(pymeshlab.Mesh(vertex_matrix=V, face_matrix=F))
-    meshes.apply_coord_taubin_smoothing(lambda_=LAMBDA, mu=MU, stepsmoothnum=int(iterations))
+    meshes.apply_coord_taubin_smoothing(lambda_=LAMBDA, mu=MU, stepsmoothnum=int(iterations),
+                                        selected=False)  # all given: pymeshlab keeps old values
     return meshes.current_mesh().vertex_matrix().astype(np.float64), F.copy()

@@ -110,7 +110,8 @@ for _key, _mesh in TYPICAL["names"].items():
 GRID = {m: list(e["grid"]) for m, e in MESHES.items() if e.get("grid")}
 
 TABLES = expand("results/tables/{name}.csv", name=[
-    "meshes", "skipped", "accuracy", "instability", "robustness", "scaling", "runtime", "summary"]
+    "meshes", "skipped", "accuracy", "instability", "robustness", "scaling", "runtime", "summary",
+    "segmentation"]
     + (["ablation"] if ABLATION_ROWS else []))
 
 

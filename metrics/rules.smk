@@ -121,3 +121,19 @@ rule summary_table:
         "results/logs/tables/summary.log",
     script:
         "summary_table.py"
+
+
+rule segmentation_table:
+    input:
+        row_files(SEGMENTATION_ROWS, "labels", "info", "reference_labels", "reference_info",
+                  "mapping", "parts"),
+    output:
+        "results/tables/segmentation.csv",
+    params:
+        rows=SEGMENTATION_ROWS,
+        code=CODE["metrics"],
+        segmentation_code=CODE["segmentation"],  # the Rand index comes from segmentation/
+    log:
+        "results/logs/tables/segmentation.log",
+    script:
+        "segmentation_table.py"

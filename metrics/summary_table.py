@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from analytic.workflow_step import run_step
+from distortions import pose_distortions
 from metrics._table import load_runs, write_table
 from metrics.paper_reference import (
     METHODS,
@@ -39,8 +40,8 @@ from metrics.paper_reference import (
 COLUMNS = ["quantity", "method", "paper", "ours", "unit", "family", "our_meshes",
            "paper_meshes", "comparable", "note"]
 LABELS = {"sdf": "delta_SDF", "t": "t"}
-#: The robustness rows of poses: articulated bends of a mesh, and given pose sets.
-POSES = ("pose", "pose_set")
+#: The robustness rows of poses: articulated bends and skinned poses of a mesh, given pose sets.
+POSES = pose_distortions()
 
 def summary_table(accuracy, instability, robustness, scaling, typical, grid, remeshing, out,
                   meshes=None):

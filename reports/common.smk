@@ -7,7 +7,9 @@ _NAMED = [m for m, e in MESHES.items() if e["kind"] != "analytic" or not e.get("
 GALLERY = FIG.get("gallery") or _NAMED
 for _key, _value in [("figures.sphere", FIG["sphere"]), ("figures.torus", FIG["torus"]),
                      ("figures.instability_mesh", FIG["instability_mesh"]),
-                     ("figures.closeup_mesh", FIG["closeup_mesh"])] + [
+                     ("figures.closeup_mesh", FIG["closeup_mesh"]),
+                     ("figures.k_sweep.mesh", FIG["k_sweep"]["mesh"]),
+                     ("figures.poses.mesh", FIG["poses"]["mesh"])] + [
         ("figures.gallery", m) for m in GALLERY] + [
         (f"figures.closeup.{d}", m) for d, m in FIG["closeup"].items()]:
     if _value not in MESHES:
@@ -65,7 +67,7 @@ FIG07_PANELS = [
 ]
 POSES = [{"mesh": m, "distortion": d, "level": l,
           "runs": {method: _pair(m, d, l, method) for method in METHODS}}
-         for m, d, l in DISTORTED if d in ("pose", POSE_SET)]
+         for m, d, l in DISTORTED if d in _distortions.pose_distortions()]
 DISTORTION_FIGURES = {
     "fig12_noise": ("noise", "Figure 12: robustness of t to uniform geometric noise along the normals"),
     "fig13_smoothing": ("smoothing", "Figure 13: robustness of t to Taubin smoothing"),
@@ -81,15 +83,50 @@ REMESH_CASES = [{"distortion": d, "level": l,
 _SHOWN = next((c for c in REMESH_CASES if c["distortion"] == FIG["remeshing"]),
               REMESH_CASES[0] if REMESH_CASES else None)
 
-FIGURE_NAMES = (["fig06_gallery", "fig07_sphere_torus"]
+# Figure 5: t for each k of the sweep at one cloud size, on one mesh.
+_K_SWEEP = FIG["k_sweep"]
+K_SWEEP = [{"k": int(k), "runs": f"results/runs/{_K_SWEEP['mesh']}/k_sweep/{int(k)}/t.npy",
+            "info": f"results/runs/{_K_SWEEP['mesh']}/k_sweep/{int(k)}/t.json"}
+           for k in _K_SWEEP["k"]] if "t" in METHODS else []
+# Figure 10: the reference and every pose of one pose distortion of one mesh.
+_POSE_MESH, _POSE_DISTORTION = FIG["poses"]["mesh"], FIG["poses"]["distortion"]
+FIG10_POSES = ([{"label": "reference pose", "ply": f"results/meshes/{_POSE_MESH}/reference.ply",
+                 "runs": _reference_runs(_POSE_MESH)}]
+               + [{"label": (f"pose {l}" if _POSE_DISTORTION == POSE_SET
+                             else f"{_POSE_DISTORTION} {l}"),
+                   "ply": f"results/meshes/{_POSE_MESH}/{_POSE_DISTORTION}/{l}.ply",
+                   "runs": {method: _pair(_POSE_MESH, _POSE_DISTORTION, l, method)["distorted"]
+                            for method in METHODS}}
+                  for l in _levels(_POSE_MESH, _POSE_DISTORTION)])
+# Figure 17: the clean and the noisy mesh of the segmentation figure, segmented by each method.
+_SEG_MESH = SEG_NOISY[0]
+FIG17_CASES = {
+    "clean": {"ply": f"results/meshes/{_SEG_MESH}/reference.ply",
+              "segments": {m: {"labels": segment_path(_SEG_MESH, "none", "", m),
+                               "info": segment_path(_SEG_MESH, "none", "", m, "json")}
+                           for m in METHODS}},
+    "noisy": {"ply": f"results/meshes/{_SEG_MESH}/noise/{SEG_NOISY[2]}.ply",
+              "segments": {m: {"labels": segment_path(*SEG_NOISY, m),
+                               "info": segment_path(*SEG_NOISY, m, "json")}
+                           for m in METHODS}},
+}
+FIG17_COLORED = {case: {m: f"results/colored/fig17_{case}_{m}.ply" for m in METHODS}
+                 for case in FIG17_CASES}
+_FIG18 = [d for d in SEG["distortions"] if any(x == d for _, x, _ in DISTORTED)]
+
+FIGURE_NAMES = ((["fig05_k"] if K_SWEEP else []) + ["fig06_gallery", "fig07_sphere_torus"]
                 + (["fig08_ellipsoids"] if GRID else []) + ["fig09_instability"]
+                + (["fig10_poses"] if len(FIG10_POSES) > 1 else [])
                 + (["fig11_pose"] if POSES else []) + list(DISTORTION_FIGURES)
                 + (["fig16_remeshing"] if _SHOWN else [])
+                + ["fig17_segmentation"] + (["fig18_segment_counts"] if _FIG18 else [])
+                + (["fig_segmentation_parts"] if SEG.get("parts_mesh") else [])
                 + (["fig_ablation"] if ABLATION_ROWS else []) + ["fig_runtime"])
 FIGURES = [p for name in FIGURE_NAMES for p in _figure(name).values()]
 COLORED = ([g["colored"] for g in GALLERY_PARAMS]
            + [f"results/colored/{name}.ply" for name in DISTORTION_FIGURES]
-           + (["results/colored/fig16_remeshing.ply"] if _SHOWN else []))
+           + (["results/colored/fig16_remeshing.ply"] if _SHOWN else [])
+           + [p for paths in FIG17_COLORED.values() for p in paths.values()])
 
 
 def _report(name, category):

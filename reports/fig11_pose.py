@@ -4,6 +4,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from distortions import pose_distortions
 from reports._data import floor_by_mesh, local_error, positive
 from reports.style import ERROR_UNIT, MARKERS, METHOD_COLOR, METHOD_LABEL, figure_step, save_figure
 
@@ -26,7 +27,7 @@ def fig11_pose(table, poses, png, pdf):
     """
     everything = pd.read_csv(table)
     floor = floor_by_mesh(everything)
-    data = everything[everything["distortion"].isin(["pose", "pose_set"])]
+    data = everything[everything["distortion"].isin(pose_distortions())]
     pivot = data.pivot_table(index=["mesh", "distortion", "level"], columns="method",
                              values="value") * 100
     figure, (a, b) = plt.subplots(1, 2, figsize=(12, 5.2))
@@ -34,7 +35,7 @@ def fig11_pose(table, poses, png, pdf):
         a.scatter(group["t"], group["sdf"], s=40, marker=MARKERS[i % len(MARKERS)],
                   color=METHOD_COLOR["t"], label=mesh)
         for (_, distortion, level), row in group.iterrows():
-            tag = f"{level:g} deg" if distortion == "pose" else f"pose {level:g}"
+            tag = f"pose {level:g}" if distortion == "pose_set" else f"{level:g} deg"
             a.annotate(tag, (row["t"], row["sdf"]), fontsize=7, xytext=(3, 3),
                        textcoords="offset points")
         # each method's floor on this mesh: a pose inside the box is within the seed noise
@@ -72,7 +73,7 @@ def fig11_pose(table, poses, png, pdf):
     b.set_ylabel("facets (% per bin)")
     mesh, distortion, level = worst
     b.set_title(f"(b) local error of the worst pose: {mesh}, "
-                + (f"bend {level:g} deg" if distortion == "pose" else f"pose {level:g}"))
+                + (f"pose {level:g}" if distortion == "pose_set" else f"{distortion} {level:g} deg"))
     b.legend(loc="upper left")
     figure.suptitle("Figure 11: robustness to pose (above the diagonal: t more consistent)")
     figure.tight_layout()

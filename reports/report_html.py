@@ -13,6 +13,7 @@ import yaml
 
 from analytic import atomic_output
 from analytic.workflow_step import run_step
+from distortions import pose_distortions
 from metrics.paper_reference import (
     Families,
     benchmark_rows,
@@ -28,25 +29,31 @@ from reports.ablation_findings import ablation_findings
 PACKAGES = ("numpy", "scipy", "trimesh", "embreex", "libigl", "pymeshlab",
             "fast-simplification", "pandas", "matplotlib", "snakemake", "thickness-bench")
 TITLES = {
+    "fig05_k": "Figure 5 - the influence of k",
     "fig06_gallery": "Figure 6 - the meshes coloured by t",
     "fig07_sphere_torus": "Figure 7 - accuracy on the sphere and the torus",
     "fig08_ellipsoids": "Figure 8 - accuracy over the ellipsoid grid",
     "fig09_instability": "Figure 9 - instability",
+    "fig10_poses": "Figure 10 - thickness on several poses",
     "fig11_pose": "Figure 11 - robustness to pose",
     "fig12_noise": "Figure 12 - robustness to noise",
     "fig13_smoothing": "Figure 13 - robustness to smoothing",
     "fig14_soup": "Figure 14 - robustness to triangle soup",
     "fig15_simplification": "Figure 15 - robustness to simplification",
     "fig16_remeshing": "Figure 16 - robustness to remeshing",
+    "fig17_segmentation": "Figure 17 - segmentation of a noisy mesh",
+    "fig18_segment_counts": "Figure 18 - number of segments under distortions",
+    "fig_segmentation_parts": "Segmentation against ground-truth parts",
     "fig_ablation": "Ablation - estimator variants",
     "fig_runtime": "Run time",
 }
 #: Distortion -> the SPEC section 9 quantity whose meshes the paper measured it on.
 PAPER_EXPERIMENT = {"noise": "noise", "smoothing": "smoothing", "soup": "soup",
                     "simplification": "simplification", "remeshing": "remeshing",
-                    "quad_remeshing": "remeshing", "pose": "pose", "pose_set": "pose"}
+                    "quad_remeshing": "remeshing", "pose": "pose", "skeletal_pose": "pose",
+                    "pose_set": "pose"}
 #: The distortions on which the paper shows both estimators (Figure 11); Figures 12-16 show t.
-PAPER_BOTH_METHODS = ("pose", "pose_set")
+PAPER_BOTH_METHODS = pose_distortions()
 
 
 def report_html(figures, tables, config, names, out, configfiles=(), invocation_started=None):
@@ -64,7 +71,8 @@ def report_html(figures, tables, config, names, out, configfiles=(), invocation_
     config : dict
         The config the workflow ran with (shown as YAML).
     names : dict
-        ``sphere, torus, remeshing, instability_mesh`` from the config's ``figures``.
+        ``sphere, torus, remeshing, instability_mesh, poses, k_sweep`` from the config's
+        ``figures`` and ``segmentation_figure`` (the config's ``segmentation.figure``).
     out : str or Path
     configfiles : sequence of str
     invocation_started : str or Path, optional
@@ -441,7 +449,7 @@ def _captions(t, names, families=None):
             + (f"Per family of our meshes: {per_family}. " if per_family else "")
             + f"Panel (b) shows {html.escape(str(names.get('instability_mesh')))}.")
     if rob is not None:
-        pose = rob[rob["distortion"].isin(["pose", "pose_set"])]
+        pose = rob[rob["distortion"].isin(pose_distortions())]
         if len(pose):
             parts = []
             for label, family, members, part in families.split(pose):
@@ -512,10 +520,89 @@ def _captions(t, names, families=None):
                                  f"&alpha;&#771; is at most {_pct(sca['relative_error'].max())} "
                                  f"on our {sca['mesh'].nunique()} scaled meshes (paper: below "
                                  "0.01% over its 392-mesh database; not the same meshes).")
+    seg = t.get("segmentation")
+    if seg is not None and len(seg):
+        c.update(_segmentation_captions(seg, names))
+    if rob is not None and names.get("poses"):
+        mesh, distortion = names["poses"]["mesh"], names["poses"]["distortion"]
+        posed = rob[(rob["mesh"] == mesh) & (rob["distortion"] == distortion)]
+        if len(posed):
+            c["fig10_poses"] = (
+                "Paper Figure 10: &delta;<sub>SDF</sub> and t on three poses of an articulated "
+                "mesh keep their colours from pose to pose. Measured on "
+                f"{html.escape(mesh)} ({html.escape(distortion)}): largest global error over "
+                f"its {posed['level'].nunique()} poses {_pct(posed.loc[posed['method'] == 't', 'value'].max())} "
+                f"for t and {_pct(posed.loc[posed['method'] == 'sdf', 'value'].max())} for "
+                "&delta;<sub>SDF</sub>.")
+    sweep = names.get("k_sweep")
+    if sweep:
+        c["fig05_k"] = (
+            "Paper Figure 5: at n = 1e5, a small k (5) follows the detail of the medial cloud "
+            "and its noise, a large k (5,000) averages the thickness over a large neighbourhood "
+            f"and thick parts spread into thin ones. Measured on {html.escape(sweep['mesh'])} at "
+            f"n = {sweep['n']:,} for k = {', '.join(f'{k:,}' for k in sweep['k'])}, one run "
+            "each (seed 0), on one colour scale.")
     c["fig_runtime"] = ("Paper: about 10 s per mesh for &delta;<sub>SDF</sub> and 30 s for t "
                         "(8 cores at 2.93 GHz), t 2 to 5 times slower. Measured: seconds per "
                         "seeded run of each estimate job on this machine, one ray-casting thread "
                         "per job; t's cost follows the sample count n, not the facet count.")
+    return c
+
+
+def _segmentation_captions(seg, names):
+    """Captions of Figures 17, 18 and the parts figure, from ``segmentation.csv``."""
+    c = {}
+    noisy = seg[seg["distortion"] == "noise"]
+    figure = names.get("segmentation_figure") or {}
+    mesh, level = figure.get("mesh"), figure.get("noise")
+    rows = noisy[(noisy["mesh"] == mesh) & np.isclose(noisy["level"], level or np.nan)]
+    clean = seg[(seg["mesh"] == mesh) & (seg["distortion"] == "none")]
+    if len(rows) and len(clean):
+        count = {(case, r.method): int(r.segments) for case, frame in (("noisy", rows),
+                                                                       ("clean", clean))
+                 for r in frame.itertuples()}
+        c["fig17_segmentation"] = (
+            "Paper: on an 89k-facet elephant with 3% noise, &delta;<sub>SDF</sub> gives 44 "
+            "segments and t 8. Measured on "
+            f"{html.escape(str(mesh))} with {100 * level:g}% noise: {count.get(('noisy', 'sdf'))} "
+            f"segments from &delta;<sub>SDF</sub> and {count.get(('noisy', 't'))} from t "
+            f"(clean mesh: {count.get(('clean', 'sdf'))} and {count.get(('clean', 't'))}); "
+            "another mesh than the paper's, so compare the direction, not the counts. "
+            "Coloured PLYs: <code>results/colored/fig17_*.ply</code>.")
+    items = []
+    for distortion in ("smoothing", "simplification"):
+        part = seg[seg["distortion"] == distortion]
+        if not len(part):
+            continue
+        worst = part["level"].max() if distortion == "smoothing" else part["level"].min()
+        last = part[part["level"] == worst]
+        at = last.groupby("method")["segment_change"].median()
+        most = last.loc[last.groupby("method")["segment_change"].idxmax()]
+        items.append(f"at {distortion} level {worst:g} the median change is "
+                     f"{_pct(at.get('t'))} for t and {_pct(at.get('sdf'))} for "
+                     f"&delta;<sub>SDF</sub> over {part['mesh'].nunique()} meshes, the largest "
+                     + " and ".join(f"{_pct(r.segment_change)} ({r.method}, "
+                                    f"{html.escape(r.mesh)}: {r.reference_segments} to "
+                                    f"{r.segments} segments)" for r in most.itertuples()))
+    if items:
+        c["fig18_segment_counts"] = (
+            "Paper: after 50 smoothing iterations the number of segments from t changes by "
+            "about 2%, and both methods stay close under simplification. Measured: "
+            + "; ".join(items) + ". Shapes of one thickness (the sphere, the torus) segment "
+            "into one piece whatever the distortion, which pulls the median to 0: each mesh's "
+            "own curve is drawn too.")
+    parts = seg[seg["rand_index_parts"].notna()]
+    if len(parts):
+        base = parts[parts["distortion"] == "none"].groupby("method")["rand_index_parts"].min()
+        distorted = parts[parts["distortion"] != "none"]
+        low = distorted.loc[distorted.groupby("method")["rand_index_parts"].idxmin()]
+        c["fig_segmentation_parts"] = (
+            "Beyond the paper: the Rand index (over facet pairs, as the Princeton "
+            "Segmentation Benchmark) between each segmentation and the figure's capsules. "
+            "Clean mesh: " + ", ".join(f"{r} {base[r]:.3f}" for r in base.index) + ". Lowest "
+            "under a distortion: " + "; ".join(
+                f"{r.method} {r.rand_index_parts:.3f} ({html.escape(r.distortion)} "
+                f"{r.level:g})" for r in low.itertuples()) + ".")
     return c
 
 

@@ -4,6 +4,23 @@
 include: "common.smk"
 
 
+rule fig05_k:
+    input:
+        _files(K_SWEEP),
+        ply=f"results/meshes/{_K_SWEEP['mesh']}/reference.ply",
+    output:
+        png=_report("fig05_k", "Accuracy and instability"),
+        pdf="results/figures/fig05_k.pdf",
+    params:
+        mesh=_K_SWEEP["mesh"],
+        sweep=K_SWEEP,
+        code=CODE["reports"],
+    log:
+        "results/logs/figures/fig05_k.log",
+    script:
+        "fig05_k.py"
+
+
 rule fig06_gallery:
     input:
         _files(GALLERY_PARAMS),
@@ -68,6 +85,23 @@ rule fig09_instability:
         "fig09_instability.py"
 
 
+rule fig10_poses:
+    input:
+        _files(FIG10_POSES),
+    output:
+        png=_report("fig10_poses", "Robustness"),
+        pdf="results/figures/fig10_poses.pdf",
+    params:
+        mesh=_POSE_MESH,
+        poses=FIG10_POSES,
+        methods=METHODS,
+        code=CODE["reports"],
+    log:
+        "results/logs/figures/fig10_poses.log",
+    script:
+        "fig10_poses.py"
+
+
 rule fig11_pose:
     input:
         _files(POSES),
@@ -126,6 +160,57 @@ rule fig16_remeshing:
         "fig16_remeshing.py"
 
 
+rule fig17_segmentation:
+    input:
+        _files(FIG17_CASES),
+    output:
+        png=_report("fig17_segmentation", "Segmentation"),
+        pdf="results/figures/fig17_segmentation.pdf",
+        colored=[p for paths in FIG17_COLORED.values() for p in paths.values()],
+    params:
+        mesh=_SEG_MESH,
+        noise=SEG["figure"]["noise"],
+        cases=FIG17_CASES,
+        colored=FIG17_COLORED,
+        methods=METHODS,
+        code=CODE["reports"],
+    log:
+        "results/logs/figures/fig17_segmentation.log",
+    script:
+        "fig17_segmentation.py"
+
+
+rule fig18_segment_counts:
+    input:
+        table="results/tables/segmentation.csv",
+    output:
+        png=_report("fig18_segment_counts", "Segmentation"),
+        pdf="results/figures/fig18_segment_counts.pdf",
+    params:
+        meshes=config["benchmark_meshes"],
+        distortions=_FIG18,
+        code=CODE["reports"],
+    log:
+        "results/logs/figures/fig18_segment_counts.log",
+    script:
+        "fig18_segment_counts.py"
+
+
+rule fig_segmentation_parts:
+    input:
+        table="results/tables/segmentation.csv",
+    output:
+        png=_report("fig_segmentation_parts", "Segmentation"),
+        pdf="results/figures/fig_segmentation_parts.pdf",
+    params:
+        mesh=SEG.get("parts_mesh"),
+        code=CODE["reports"],
+    log:
+        "results/logs/figures/fig_segmentation_parts.log",
+    script:
+        "fig_segmentation_parts.py"
+
+
 rule fig_ablation:
     input:
         table="results/tables/ablation.csv",
@@ -166,7 +251,9 @@ rule report_html:
         configfiles=[str(p) for p in workflow.configfiles],
         invocation_started=INVOCATION_STARTED,
         names={"sphere": FIG["sphere"], "torus": FIG["torus"], "remeshing": FIG["remeshing"],
-               "instability_mesh": FIG["instability_mesh"]},
+               "instability_mesh": FIG["instability_mesh"], "poses": FIG["poses"],
+               "k_sweep": FIG["k_sweep"] if K_SWEEP else None,
+               "segmentation_figure": SEG["figure"]},
         code=CODE["reports"],
         metrics_code=CODE["metrics"],  # the claims and families come from metrics.summary_table
     log:

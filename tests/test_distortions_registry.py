@@ -4,7 +4,7 @@ import pytest
 import analytic
 import distortions
 
-ONE_TO_ONE = {"noise", "smoothing", "soup", "scaling", "rigid", "pose"}
+ONE_TO_ONE = {"noise", "smoothing", "soup", "scaling", "rigid", "pose", "skeletal_pose"}
 LEVELS = {
     "noise": 0.01,
     "smoothing": 2,
@@ -15,12 +15,27 @@ LEVELS = {
     "scaling": 2.0,
     "rigid": 30.0,
     "pose": 30.0,
+    "skeletal_pose": 25.0,
 }
+#: Distortions defined on one shape only are tried on that shape.
+OWN_SHAPE = {"skeletal_pose": "figure"}
 
 
 @pytest.fixture(scope="module")
 def sphere():
     return analytic.sphere()
+
+
+@pytest.fixture(scope="module")
+def figure():
+    return analytic.articulated_figure(n_torso=24, n_tail=6, iterations=3)
+
+
+@pytest.fixture(scope="module")
+def meshes(sphere, figure):
+    """The mesh each distortion is tried on: the sphere, or the shape it is defined on."""
+    return {name: figure if OWN_SHAPE.get(name) == "figure" else sphere
+            for name in distortions.names()}
 
 
 def test_registry_lists_every_distortion_once():
@@ -47,8 +62,8 @@ def test_mesh_is_checked_where_it_enters():
 
 
 @pytest.mark.parametrize("name", list(LEVELS))
-def test_facet_mapping_matches_the_declaration(name, sphere):
-    V, F = sphere
+def test_facet_mapping_matches_the_declaration(name, meshes):
+    V, F = meshes[name]
     V2, F2 = distortions.apply(name, V, F, LEVELS[name])
     assert V2.dtype == np.float64 and V2.shape[1] == 3 and np.all(np.isfinite(V2))
     assert F2.dtype == np.int64 and F2.shape[1] == 3
@@ -59,12 +74,12 @@ def test_facet_mapping_matches_the_declaration(name, sphere):
         assert not np.array_equal(V2[F2[:10]], V[F[:10]])
 
 
-def test_inputs_are_not_modified(sphere):
-    V, F = sphere
-    V0, F0 = V.copy(), F.copy()
+def test_inputs_are_not_modified(meshes):
     for name in distortions.names():
+        V, F = meshes[name]
+        V0, F0 = V.copy(), F.copy()
         distortions.apply(name, V, F, LEVELS[name])
-    assert np.array_equal(V, V0) and np.array_equal(F, F0)
+        assert np.array_equal(V, V0) and np.array_equal(F, F0), name
 
 
 @pytest.mark.parametrize(
@@ -85,11 +100,13 @@ def test_inputs_are_not_modified(sphere):
         ("scaling", float("inf"), "not finite"),
         ("rigid", float("nan"), "angle .* not finite"),
         ("pose", float("inf"), "angle .* not finite"),
+        ("skeletal_pose", 65.0, r"\[0, 60\]: got 65.0"),
+        ("skeletal_pose", -5.0, r"\[0, 60\]: got -5.0"),
     ],
 )
-def test_bad_levels_name_the_valid_range(name, level, message, sphere):
+def test_bad_levels_name_the_valid_range(name, level, message, meshes):
     with pytest.raises(ValueError, match=message):
-        distortions.apply(name, *sphere, level)
+        distortions.apply(name, *meshes[name], level)
 
 
 def test_same_seed_same_output_other_seed_other_output(sphere):
@@ -102,6 +119,8 @@ def test_every_distortion_runs_on_the_fish(shared_meshes):
     V, F = analytic.load_mesh(shared_meshes / "fish.obj")
     assert len(F) == 21568
     for name in distortions.names():
+        if name in OWN_SHAPE:
+            continue
         V2, F2 = distortions.apply(name, V, F, LEVELS[name] if name != "simplification" else 0.1)
         if distortions.one_to_one(name):
             assert len(F2) == len(F), name

@@ -53,15 +53,24 @@ def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
     out = done.stdout + done.stderr
     counts = {line.split()[0]: int(line.split()[1]) for line in out.splitlines()
               if len(line.split()) == 2 and line.split()[1].isdigit()}
-    # sphere, torus and 45 of the 81 ellipsoids (3 of them named): the other 36 are mirrored
-    assert counts["analytic_mesh"] == 2 + 45
+    # sphere, torus, the articulated figure and 45 of the 81 ellipsoids (3 of them named):
+    # the other 36 are mirrored
+    assert counts["analytic_mesh"] == 3 + 45
+    assert counts["analytic_parts"] == 1
     # the ablation's two variants of t on the sphere, the torus, the 9 cells of the grid's
-    # diagonal and the other two benchmark meshes (plate, general)
-    assert counts["estimate_reference"] == 2 * (2 + 45) + 2 * 13
-    # floors of delta_SDF, t and the two variants on the 5 benchmark meshes
-    assert counts["estimate_floor"] == 4 * 5
-    # the variants on 4 ablation levels of 5 meshes, less the sphere's 5% simplification
-    assert counts["estimate_distorted"] == 2 * counts["distort"] + 2 * (4 * 5 - 1)
+    # diagonal and the other three benchmark meshes (plate, general, figure)
+    assert counts["estimate_reference"] == 2 * (3 + 45) + 2 * 14
+    # floors of delta_SDF, t and the two variants on the 6 benchmark meshes
+    assert counts["estimate_floor"] == 4 * 6
+    # the variants on 4 ablation levels of 6 meshes, less the sphere's 5% simplification
+    assert counts["estimate_distorted"] == 2 * counts["distort"] + 2 * (4 * 6 - 1)
+    # Figure 5's four k on the figure
+    assert counts["estimate_k_sweep"] == 4
+    # both methods on the 6 benchmark meshes' references, their smoothing (6 levels) and
+    # simplification levels (6, less the 3 pruned), the figure's 37 other distortions and
+    # its 3% noise of Figure 17
+    assert counts["segment_reference"] == 2 * 6
+    assert counts["segment_distorted"] == 2 * (6 * 6 + 6 * 6 - 3 + (37 - 12) + 1)
     # simplification of the sphere (1,740 facets) to 5% and 1%, and of the torus to 1%
     assert "skipping simplification at 0.05 on sphere" in out
     assert "skipping simplification at 0.01 on torus" in out
@@ -69,10 +78,11 @@ def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
 
 
 @pytest.mark.parametrize("grid, meshes, note", [
-    ("{mirror: false}", 2 + 81, False),  # every cell computed
+    # the sphere, the torus, the articulated figure and every cell computed
+    ("{mirror: false}", 3 + 81, False),
     # a quarter turn is 7.5 longitudes: no mirror, and the named ellipsoids (n_lon 100) are
     # no longer grid cells
-    ("{resolution: {n_lon: 30, n_lat: 30}}", 2 + 3 + 81, True),
+    ("{resolution: {n_lon: 30, n_lat: 30}}", 3 + 3 + 81, True),
 ])
 def test_the_whole_grid_is_computed_when_mirroring_is_off_or_inexact(tmp_path, grid, meshes,
                                                                       note):

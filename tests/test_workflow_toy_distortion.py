@@ -23,8 +23,8 @@ def apply(V, F, level, rng):
 def test_a_toy_distortion_appears_in_the_dry_run(tmp_path):
     copy = tmp_path / "repo"
     copy.mkdir()
-    for name in ("Snakefile", "config", "analytic", "distortions", "thickness", "metrics",
-                 "reports"):
+    for name in ("Snakefile", "config", "analytic", "distortions", "thickness", "segmentation",
+                 "metrics", "reports"):
         source = REPO / name
         if source.is_dir():
             shutil.copytree(source, copy / name, ignore=shutil.ignore_patterns("__pycache__"))
@@ -33,8 +33,8 @@ def test_a_toy_distortion_appears_in_the_dry_run(tmp_path):
     (copy / "distortions" / "toy.py").write_text(TOY)
     init = copy / "distortions" / "__init__.py"
     text = init.read_text()
-    assert '    "pose",\n)' in text
-    init.write_text(text.replace('    "pose",\n)', '    "pose",\n    "toy",\n)'))
+    assert '    "skeletal_pose",\n)' in text
+    init.write_text(text.replace('    "skeletal_pose",\n)', '    "skeletal_pose",\n    "toy",\n)'))
     config = copy / "config" / "toy.yaml"
     config.write_text("distortions: {toy: {levels: [0.25, 2], meshes: [sphere, torus]}}\n")
     environment = dict(os.environ, PYTHONPATH=str(copy))
@@ -49,6 +49,6 @@ def test_a_toy_distortion_appears_in_the_dry_run(tmp_path):
             assert f"results/meshes/{mesh}/toy/{level}.ply" in out
             assert f"results/runs/{mesh}/toy/{level}/t.npy" in out
     # no rule was edited: the copy's rules are the repository's
-    for rules in ("distortions/rules.smk", "thickness/rules.smk", "metrics/rules.smk",
-                  "reports/rules.smk", "Snakefile"):
+    for rules in ("distortions/rules.smk", "thickness/rules.smk", "segmentation/rules.smk",
+                  "metrics/rules.smk", "reports/rules.smk", "Snakefile"):
         assert (copy / rules).read_text() == (REPO / rules).read_text()

@@ -70,3 +70,24 @@ rule estimate_distorted:
         "results/benchmarks/{mesh}/{distortion}/{level}/{method}.tsv"
     script:
         "estimate_runs.py"
+
+
+rule estimate_k_sweep:
+    input:
+        mesh="results/meshes/{mesh}/reference.ply",
+    output:
+        runs="results/runs/{mesh}/k_sweep/{k}/t.npy",
+        info="results/runs/{mesh}/k_sweep/{k}/t.json",
+    wildcard_constraints:
+        k=r"[1-9][0-9]*",
+    params:
+        n=config["figures"]["k_sweep"]["n"],
+        parameters=config["t"],
+        code=CODE["thickness"],
+    threads: config["estimate_threads"]
+    log:
+        "results/logs/estimate/{mesh}/k_sweep/{k}/t.log",
+    benchmark:
+        "results/benchmarks/{mesh}/k_sweep/{k}/t.tsv"
+    script:
+        "k_sweep_runs.py"

@@ -86,5 +86,7 @@ def test_smoke_seed_protocol(smoke_tables):
     assert seeds("cigar/floor/t_vertex_normals.json") == [2, 3]
     robustness = pd.read_csv(smoke_tables / "robustness.csv")
     floor = robustness[robustness["distortion"] == "floor"]
-    assert set(floor["mesh"]) == {"sphere", "cigar"} and set(floor["method"]) == {"sdf", "t"}
+    # the benchmark meshes, and the articulated figure (distorted by its skeletal poses)
+    assert set(floor["mesh"]) == {"sphere", "cigar", "figure"}
+    assert set(floor["method"]) == {"sdf", "t"}
     assert (floor["value"] > 0).all() and (robustness["seeds"] == "independent").all()

@@ -1,0 +1,60 @@
+"""Figure 18: how the number of segments changes under smoothing and simplification."""
+
+import matplotlib.pyplot as plt
+import pandas as pd
+
+from distortions import level_label
+from reports.style import MARKERS, METHOD_COLOR, METHOD_LABEL, figure_step, save_figure
+
+
+def fig18_segment_counts(table, meshes, distortions, png, pdf):
+    """Median over ``meshes`` of ``|s - s_0| / s_0`` against each distortion's level, and
+    each mesh's own curve (a median over a handful of meshes hides which one moves).
+
+    Parameters
+    ----------
+    table : str or Path
+        ``segmentation.csv``.
+    meshes : list of str
+        The meshes the median runs over (the benchmark meshes).
+    distortions : list of str
+        One panel each (the paper: smoothing and simplification).
+    png, pdf : str or Path
+    """
+    data = pd.read_csv(table)
+    data = data[data["mesh"].isin(meshes)]
+    figure, axes = plt.subplots(1, len(distortions), figsize=(6 * len(distortions), 4.6),
+                                squeeze=False)
+    for ax, distortion in zip(axes[0], distortions):
+        rows = data[data["distortion"] == distortion]
+        for method, group in rows.groupby("method", sort=False):
+            median = group.groupby("level")["segment_change"].median() * 100
+            ax.plot(median.index, median.to_numpy(), marker="o", lw=2.2,
+                    color=METHOD_COLOR[method],
+                    label=f"{METHOD_LABEL[method]}: median over {group['mesh'].nunique()} meshes")
+            for i, (mesh, one) in enumerate(group.groupby("mesh", sort=False)):
+                one = one.sort_values("level")
+                ax.plot(one["level"], one["segment_change"] * 100, lw=0.8, alpha=0.5,
+                        color=METHOD_COLOR[method], marker=MARKERS[i % len(MARKERS)],
+                        markersize=3.5, label=f"{mesh}" if method == "t" else None)
+        if distortion == "simplification":
+            ax.set_xscale("log")
+            ax.invert_xaxis()
+        ax.set_xlabel(level_label(distortion))
+        ax.set_ylabel("relative change of the number of segments (%)")
+        ax.set_title(f"{distortion}: median (thick) and each mesh (thin, markers)")
+        ax.legend(loc="upper left", fontsize=7, ncol=2)
+    figure.suptitle("Figure 18: variation of the number of segments (paper: about 2% for t "
+                    "after 50 smoothing iterations; both close under simplification)")
+    figure.tight_layout()
+    save_figure(figure, png, pdf)
+
+
+def _main(snakemake):
+    fig18_segment_counts(snakemake.input.table, snakemake.params.meshes,
+                         snakemake.params.distortions, snakemake.output.png,
+                         snakemake.output.pdf)
+
+
+if "snakemake" in globals():
+    figure_step(snakemake, _main)  # noqa: F821

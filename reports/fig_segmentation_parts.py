@@ -1,0 +1,57 @@
+"""Beyond the paper: how well segmentation recovers the articulated figure's parts, per distortion."""
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from distortions import level_label
+from reports.style import METHOD_COLOR, METHOD_LABEL, figure_step, save_figure
+
+
+def fig_segmentation_parts(table, mesh, png, pdf):
+    """Rand index against the ground-truth parts, one panel per distortion of ``mesh``.
+
+    Parameters
+    ----------
+    table : str or Path
+        ``segmentation.csv``.
+    mesh : str
+        The mesh with ground-truth parts.
+    png, pdf : str or Path
+    """
+    data = pd.read_csv(table)
+    data = data[(data["mesh"] == mesh) & data["rand_index_parts"].notna()]
+    clean = data[data["distortion"] == "none"].set_index("method")["rand_index_parts"]
+    distortions = [d for d in data["distortion"].unique() if d != "none"]
+    columns = min(4, len(distortions))
+    rows = int(np.ceil(len(distortions) / columns))
+    figure, axes = plt.subplots(rows, columns, figsize=(4.2 * columns, 3.4 * rows),
+                                squeeze=False, sharey=True)
+    for ax, distortion in zip(axes.ravel(), distortions):
+        for method, group in data[data["distortion"] == distortion].groupby("method", sort=False):
+            group = group.sort_values("level")
+            ax.plot(group["level"], group["rand_index_parts"], marker="o",
+                    color=METHOD_COLOR[method], label=METHOD_LABEL[method])
+            ax.axhline(clean.get(method, np.nan), color=METHOD_COLOR[method], ls="--", lw=0.8)
+        if distortion in ("noise", "scaling", "simplification"):
+            ax.set_xscale("log")
+        ax.set_xlabel(level_label(distortion), fontsize=7)
+        ax.set_title(distortion)
+    for ax in axes.ravel()[len(distortions):]:
+        ax.set_axis_off()
+    for ax in axes[:, 0]:
+        ax.set_ylabel("Rand index against the parts")
+    axes[0, 0].legend(loc="lower left")
+    figure.suptitle(f"Segmentation of {mesh} against its ground-truth parts (Rand index over "
+                    "facet pairs, 1 = the parts exactly; dashed: the clean mesh)")
+    figure.tight_layout()
+    save_figure(figure, png, pdf)
+
+
+def _main(snakemake):
+    fig_segmentation_parts(snakemake.input.table, snakemake.params.mesh, snakemake.output.png,
+                           snakemake.output.pdf)
+
+
+if "snakemake" in globals():
+    figure_step(snakemake, _main)  # noqa: F821

@@ -1,0 +1,67 @@
+"""Workflow step: segment one mesh from the per-facet mean of an estimator's runs."""
+
+import json
+import time
+import warnings
+
+import numpy as np
+
+from analytic import atomic_output
+from analytic.read_ply import read_ply
+from analytic.workflow_step import run_step
+from segmentation.segment_by_thickness import segment_by_thickness
+
+
+def segment_runs(mesh, runs, labels_out, info_out, *, clusters, smoothing_lambda, seed):
+    """Segment ``mesh`` from the facet-wise mean of ``runs`` and write the segment labels.
+
+    Parameters
+    ----------
+    mesh : str or Path
+        The mesh the runs were computed on.
+    runs : str or Path
+        ``.npy`` of shape ``(q, nf)``: the estimator's seeded runs (NaN where a facet has
+        no value; a facet NaN in every run is filled by :func:`segment_by_thickness`).
+    labels_out : str or Path
+        ``.npy``, ``(nf,)`` int64: the segment of every facet, ``0 .. s - 1``.
+    info_out : str or Path
+        JSON: ``facets, segments, clusters`` (the number of non-empty clusters),
+        ``clusters_asked, smoothing_lambda, seed, seconds``.
+    clusters, smoothing_lambda, seed
+        As in :func:`segment_by_thickness`.
+
+    Returns
+    -------
+    (nf,) int64
+    """
+    V, F = read_ply(mesh)
+    values = np.load(runs)
+    if values.ndim != 2 or values.shape[1] != len(F):
+        raise ValueError(f"{runs} holds shape {values.shape}, not (q, {len(F)}) for the "
+                         f"{len(F)} facets of {mesh}: recompute the runs")
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # a facet NaN in every run stays NaN
+        mean = np.nanmean(values, axis=0)
+    began = time.perf_counter()
+    segments, cluster_labels = segment_by_thickness(
+        V, F, mean, clusters=clusters, smoothing_lambda=smoothing_lambda, seed=seed)
+    info = {"facets": len(F), "segments": int(segments.max()) + 1,
+            "clusters": len(np.unique(cluster_labels)), "clusters_asked": int(clusters),
+            "smoothing_lambda": float(smoothing_lambda), "seed": int(seed),
+            "seconds": time.perf_counter() - began}
+    with atomic_output(labels_out) as temporary:
+        np.save(temporary, np.asarray(segments, dtype=np.int64))
+    with atomic_output(info_out) as temporary, open(temporary, "w") as handle:
+        json.dump(info, handle, indent=1)
+    print(f"{info['segments']} segments ({info['clusters']} clusters) of {len(F)} facets in "
+          f"{info['seconds']:.2f} s -> {labels_out}")
+    return segments
+
+
+def _main(snakemake):
+    segment_runs(snakemake.input.mesh, snakemake.input.runs, snakemake.output.labels,
+                 snakemake.output.info, **snakemake.params.settings)
+
+
+if "snakemake" in globals():
+    run_step(snakemake, _main)  # noqa: F821
