@@ -13,10 +13,16 @@ pose_sets:
 mesh_families:
   mechanical: [u, wingnut]
   organic: [fish, armadillo, lion]
-benchmark_meshes: [sphere, torus, cigar, plate, general, u, fish, armadillo, wingnut]
+benchmark_meshes: [sphere, torus, cigar, plate, general, figure, u, fish, armadillo, wingnut]
 ablation:
   meshes: [cigar, general, u, fish, armadillo]
 figures:
   instability_mesh: armadillo
   closeup_mesh: armadillo
   closeup: {simplification: fish, remeshing: fish}
+  # Figure 5 on a real organic mesh, Figure 10 on the lion's real poses
+  k_sweep: {mesh: armadillo}
+  poses: {mesh: lion, distortion: pose_set}
+# Figure 17 on the armadillo, as the paper's on an organic mesh (an elephant)
+segmentation:
+  figure: {mesh: armadillo}

@@ -16,6 +16,7 @@ distortions:
   scaling: {levels: [0.001, 1000]}
   rigid: {levels: [90]}
   pose: {levels: [], meshes: []}
+  skeletal_pose: {levels: [], meshes: []}
 ablation:
   meshes: [u, fish, armadillo]
   distortions: {noise: [0.001], simplification: [0.05]}

@@ -1,4 +1,4 @@
-# The whole DAG in miniature: every figure and table, in under 3 minutes on 2 cores.
+# The whole DAG in miniature: every figure and table, in a few minutes on 2 cores.
 #   snakemake --cores 2 --configfile config/smoke.yaml
 # Merged over config/config.yaml: dictionaries are merged key by key, lists are replaced.
 q: 2

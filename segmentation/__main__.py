@@ -121,7 +121,10 @@ def _estimate(method, V, F, seed, runs):
     import thickness
 
     estimator = thickness.robust if method == "t" else thickness.sdf
-    return np.mean([estimator(V, F, seed=seed + i) for i in range(runs)], axis=0)
+    runs = np.array([estimator(V, F, seed=seed + i) for i in range(runs)])
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)  # all-NaN facets stay NaN
+        return np.nanmean(runs, axis=0)  # as the workflow averages the runs
 
 
 if __name__ == "__main__":
