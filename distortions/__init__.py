@@ -7,7 +7,8 @@ Every distortion is a module of this package with one function
 ``apply(V, F, level, rng) -> (V2, F2)`` that validates ``level``, plus ``ONE_TO_ONE``
 (whether facet ``i`` of the output is facet ``i`` of the input) and ``LEVEL_LABEL`` (what the
 level means, for axis labels), and optionally ``CHANGES_POSE = True`` (a new pose of the same
-shape: the pose benchmark, Figures 10 and 11). Registering one is adding its module name to
+shape: the pose benchmark, Figures 10 and 11) and ``KEEPS_EDGES = False`` (the output shares
+no edge between facets, so it cannot be segmented). Registering one is adding its module name to
 ``_NAMES``.
 """
 
@@ -68,6 +69,21 @@ def changes_pose(name):
     bool
     """
     return bool(getattr(_module(name), "CHANGES_POSE", False))
+
+
+def keeps_edges(name):
+    """Whether facets of distortion ``name``'s output share edges (its ``KEEPS_EDGES``, default
+    True); a triangle soup shares none, so segmentation would make every facet a segment.
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    bool
+    """
+    return bool(getattr(_module(name), "KEEPS_EDGES", True))
 
 
 def pose_distortions():

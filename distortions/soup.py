@@ -5,6 +5,8 @@ import numpy as np
 from ._level import finite, out_of_range
 
 ONE_TO_ONE = True
+#: Every facet gets its own vertices: no edge is shared, so nothing can be segmented.
+KEEPS_EDGES = False
 LEVEL_LABEL = "shrink ratio r of every disconnected facet"
 _RANGE = "shrink ratio r must lie in [0, 1)"
 

@@ -22,11 +22,14 @@ _SEG_MESHES = list(dict.fromkeys(
     list(config["benchmark_meshes"]) + [SEG["figure"]["mesh"]]
     + ([SEG["parts_mesh"]] if SEG.get("parts_mesh") else [])))
 #: (mesh, distortion, level) of every segmentation; distortion "none" is the reference mesh.
+#: A triangle soup shares no edge: every facet would be a segment of its own (22,490 on the
+#: figure, measured), so distortions that do not keep edges are not segmented.
 SEGMENTATION_CASES = list(dict.fromkeys(
     [(m, "none", "") for m in _SEG_MESHES]
     + [(m, d, l) for m, d, l in DISTORTED
-       if (d in SEG["distortions"] and m in config["benchmark_meshes"])
-       or m == SEG.get("parts_mesh")]
+       if (d == POSE_SET or _distortions.keeps_edges(d))
+       and ((d in SEG["distortions"] and m in config["benchmark_meshes"])
+            or m == SEG.get("parts_mesh"))]
     + [SEG_NOISY]))
 SEGMENTATION_SETTINGS = {"clusters": SEG["clusters"], "smoothing_lambda": SEG["smoothing_lambda"],
                          "seed": SEG["seed"]}

@@ -41,6 +41,8 @@ def meshes(sphere, figure):
 def test_registry_lists_every_distortion_once():
     assert distortions.names() == tuple(LEVELS)
     assert {name for name in distortions.names() if distortions.one_to_one(name)} == ONE_TO_ONE
+    assert [name for name in distortions.names() if not distortions.keeps_edges(name)] == ["soup"]
+    assert distortions.pose_distortions() == ("pose", "skeletal_pose", "pose_set")
 
 
 @pytest.mark.parametrize("name", list(LEVELS))

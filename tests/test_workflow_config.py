@@ -67,10 +67,10 @@ def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
     # Figure 5's four k on the figure
     assert counts["estimate_k_sweep"] == 4
     # both methods on the 6 benchmark meshes' references, their smoothing (6 levels) and
-    # simplification levels (6, less the 3 pruned), the figure's 37 other distortions and
-    # its 3% noise of Figure 17
+    # simplification levels (6, less the 3 pruned), the figure's 37 other distortions but
+    # its 6 triangle soups (no shared edge to segment along) and its 3% noise of Figure 17
     assert counts["segment_reference"] == 2 * 6
-    assert counts["segment_distorted"] == 2 * (6 * 6 + 6 * 6 - 3 + (37 - 12) + 1)
+    assert counts["segment_distorted"] == 2 * (6 * 6 + 6 * 6 - 3 + (37 - 12 - 6) + 1)
     # simplification of the sphere (1,740 facets) to 5% and 1%, and of the torus to 1%
     assert "skipping simplification at 0.05 on sphere" in out
     assert "skipping simplification at 0.01 on torus" in out
