@@ -13,3 +13,8 @@ def pose_file(wildcards):
 
 def pose_digest(wildcards):
     return MESHES[wildcards.mesh]["digest"][int(wildcards.level)]
+
+
+def needs_mapping(distortion):
+    """Whether a distortion's facets are matched to the reference's by proximity."""
+    return distortion != POSE_SET and not _distortions.one_to_one(distortion)

@@ -1,8 +1,6 @@
 # Stage 4 planning: the rows of every metrics table and the files they read.
 # (Functions and lists only; the rules are in rules.smk.)
 
-import distortions as _distortions_registry
-
 #: The robustness rows that compare two independent seed sets of the undistorted mesh.
 FLOOR = "floor"
 
@@ -26,7 +24,7 @@ def _robustness_rows(triples, methods):
     rows = [
         {"mesh": m, "distortion": d, "level": l, "method": method, "seeds": _seeds(d),
          "reference": _runs(m, "none", "", method), "distorted": _runs(m, d, l, method),
-         "mapping": f"results/mappings/{m}/{d}/{l}.npy" if _needs_mapping(d) else None}
+         "mapping": f"results/mappings/{m}/{d}/{l}.npy" if needs_mapping(d) else None}
         for m, d, l in triples for method in methods if d != SCALING
     ]
     meshes = list(dict.fromkeys(row["mesh"] for row in rows))
@@ -36,10 +34,6 @@ def _robustness_rows(triples, methods):
          "mapping": None}
         for m in meshes for method in methods
     ]
-
-
-def _needs_mapping(distortion):
-    return distortion != POSE_SET and not _distortions_registry.one_to_one(distortion)
 
 
 def _computed(mesh):

@@ -28,7 +28,7 @@ def _pair(mesh, distortion, level, method):
     return {"reference": f"results/runs/{mesh}/reference/{method}.npy",
             "distorted": f"results/runs/{mesh}/{distortion}/{level}/{method}.npy",
             "mapping": f"results/mappings/{mesh}/{distortion}/{level}.npy"
-            if _needs_mapping(distortion) else None}
+            if needs_mapping(distortion) else None}
 
 
 def _files(structure):

@@ -47,7 +47,7 @@ SEGMENTATION_ROWS = [
      "reference_labels": segment_path(m, "none", "", method),
      "reference_info": segment_path(m, "none", "", method, "json"),
      "mapping": (f"results/mappings/{m}/{d}/{l}.npy"
-                 if d not in ("none", POSE_SET) and not _distortions.one_to_one(d) else None),
+                 if d != "none" and needs_mapping(d) else None),
      "parts": f"results/truth/{m}.parts.npy" if m == SEG.get("parts_mesh") else None}
     for m, d, l in SEGMENTATION_CASES for method in METHODS
 ]
