@@ -30,13 +30,20 @@ if _error is not None:
     sys.exit(_error)
 validate(config, str(ROOT / "config" / "schema.yaml"))  # fills in the defaults
 
+from analytic import expand_collection_names, mesh_collections
 from analytic.mesh_catalog import grid_mirror_is_exact, mesh_catalog
 from analytic.source_hash import source_hash
 from distortions import names as _distortion_names
 from distortions.plan import POSE_SET, ablation_plan, plan
 
+# What was read of each mesh file (checksum, facets, or why it is refused), so that the
+# processes that plan this DAG again (cluster jobs, reruns) do not read every file again.
+MESH_FILE_CACHE = ".snakemake/thickness-bench/mesh_files.json"
+
 try:
-    MESHES = mesh_catalog(config, ROOT)
+    COLLECTION_MESHES, SKIPPED_FILES, COLLECTIONS = mesh_collections(config, ROOT, MESH_FILE_CACHE)
+    config.update(expand_collection_names(config, COLLECTIONS))
+    MESHES = mesh_catalog(config, ROOT, COLLECTION_MESHES, MESH_FILE_CACHE)
     DISTORTED, SKIPPED = plan(config, MESHES)
     METHOD_CATALOG = method_catalog(config, ROOT / "config" / "schema.yaml")
     ABLATION_DISTORTED, _ablation_skipped = ablation_plan(config, MESHES)
@@ -46,6 +53,9 @@ SKIPPED += [s for s in _ablation_skipped if s not in SKIPPED]
 for _skip in SKIPPED:
     print(f"skipping {_skip['distortion']} at {_skip['level']} on {_skip['mesh']}: "
           f"{_skip['reason']}", file=sys.stderr)
+for _skip in SKIPPED_FILES:
+    print(f"skipping mesh {_skip['mesh']}: {_skip['reason']}", file=sys.stderr)
+SKIPPED = SKIPPED_FILES + SKIPPED
 
 # Mirrored ellipsoid-grid cells (mirror_of = their computed twin) have no mesh file and no
 # runs of their own: every job is for a COMPUTED mesh, the tables fill the mirrored rows.

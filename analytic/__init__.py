@@ -11,12 +11,19 @@ from .articulated_figure_thickness import articulated_figure_thickness
 from .atomic_output import atomic_output
 from .bounding_box_diagonal import bounding_box_diagonal
 from .check_mesh import MeshError, check_mesh, is_closed, signed_volume
+from .collection_files import collection_files
 from .ellipsoid import ellipsoid, ellipsoid_closest_point, ellipsoid_thickness
+from .expand_collection_names import expand_collection_names
 from .facet_truth import facet_truth
+from .load_benchmark_mesh import load_benchmark_mesh
 from .load_mesh import load_mesh
+from .mesh_collections import mesh_collections
+from .mesh_file_facts import mesh_file_facts
+from .mesh_source import mesh_source
 from .shape import SHAPES, make_shape
 from .sphere import sphere, sphere_thickness
 from .torus import torus, torus_thickness
+from .weld_vertices import weld_vertices
 
 __all__ = [
     "SHAPES",
@@ -28,16 +35,23 @@ __all__ = [
     "atomic_output",
     "bounding_box_diagonal",
     "check_mesh",
+    "collection_files",
     "ellipsoid",
     "ellipsoid_closest_point",
     "ellipsoid_thickness",
+    "expand_collection_names",
     "facet_truth",
     "is_closed",
+    "load_benchmark_mesh",
     "load_mesh",
     "make_shape",
+    "mesh_collections",
+    "mesh_file_facts",
+    "mesh_source",
     "signed_volume",
     "sphere",
     "sphere_thickness",
     "torus",
     "torus_thickness",
+    "weld_vertices",
 ]

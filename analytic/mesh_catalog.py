@@ -1,18 +1,17 @@
 """Every mesh a workflow config names: analytic shapes, the ellipsoid grid, files, pose sets."""
 
-import hashlib
 import inspect
 from pathlib import Path
 
 import numpy as np
 
-from .check_mesh import MeshError
 from .facet_truth import THICKNESS
-from .load_mesh import load_mesh
+from .mesh_file_facts import mesh_file_facts
+from .mesh_source import mesh_source
 from .shape import SHAPES, make_shape
 
 
-def mesh_catalog(config, root):
+def mesh_catalog(config, root, collections=None, cache_file=None):
     """Name -> description of every reference mesh of a (validated) workflow config.
 
     * ``analytic:`` name -> ``{shape, params, resolution}``;
@@ -23,13 +22,19 @@ def mesh_catalog(config, root):
       computation when that is exact (:func:`grid_mirror_is_exact`): see
       :func:`_mirror_pairs` for which of the two is computed;
     * ``meshes:`` name -> file; ``pose_sets:`` name -> files with identical faces (the
-      first is the reference, the others are its poses).
+      first is the reference, the others are its poses); each file a path or a URL with
+      its sha256 (:func:`analytic.mesh_source`);
+    * ``collections:`` the meshes of each folder or glob that passed the checks.
 
     Parameters
     ----------
     config : dict
     root : str or Path
         Relative file paths in the config are relative to this folder (the repository).
+    collections : dict, optional
+        The accepted meshes of ``collections:`` (:func:`analytic.mesh_collections`).
+    cache_file : str or Path, optional
+        Where :func:`analytic.mesh_file_facts` keeps what it read of the mesh files.
 
     Returns
     -------
@@ -39,7 +44,10 @@ def mesh_catalog(config, root):
         analytic: ``shape``, ``params`` (the exact thickness's parameters), ``resolution``,
         ``grid`` ((lambda, mu) or None), ``mirror_of`` (None, or for a mirrored grid cell
         the name of its computed twin: the cell has no mesh file and no runs of its own,
-        its table rows carry the twin's values); file: ``file``; pose_set: ``files``;
+        its table rows carry the twin's values); file: ``file`` (and ``collection`` for a
+        collection's mesh); pose_set: ``files``; file and pose_set: ``sources`` (each
+        file's :func:`analytic.mesh_source`), ``digest`` (the content hash a job's params
+        carry, so the job reruns when the file changes);
         every entry: ``family`` ("analytic", or the ``mesh_families`` entry naming a real
         mesh, else "real").
 
@@ -71,22 +79,38 @@ def mesh_catalog(config, root):
     if grid.get("mirror", True) and grid_mirror_is_exact(grid.get("resolution", {})):
         for mirrored, twin in _mirror_pairs(catalog, pinned_meshes(config)).items():
             catalog[mirrored]["mirror_of"] = twin
-    for key in ("meshes", "pose_sets"):
-        for name, files in (config.get(key) or {}).items():
-            if name in catalog:
-                raise ValueError(f"config key {key}.{name}: mesh name {name!r} is used twice")
-            if key == "meshes":
-                path = _resolve(root, files)
-                catalog[name] = {"kind": "file", "file": str(path), "given": files,
-                                 "digest": _digest(path), "facets": _facets(path)}
-            else:
-                if len(files) < 2:
-                    raise ValueError(f"config key pose_sets.{name}: needs a reference and at "
-                                     "least one pose (2 files or more)")
-                paths = [_resolve(root, f) for f in files]
-                catalog[name] = {"kind": "pose_set", "files": [str(p) for p in paths],
-                                 "given": list(files), "digest": [_digest(p) for p in paths],
-                                 "facets": _facets(paths[0])}
+    sources = {}
+    for name, given in (config.get("meshes") or {}).items():
+        sources[name] = [mesh_source(given, f"meshes.{name}", root)]
+    for name, files in (config.get("pose_sets") or {}).items():
+        if name in sources:
+            raise ValueError(f"config key pose_sets.{name}: mesh name {name!r} is used twice")
+        if len(files) < 2:
+            raise ValueError(f"config key pose_sets.{name}: needs a reference and at "
+                             "least one pose (2 files or more)")
+        sources[name] = [mesh_source(given, f"pose_sets.{name}[{i}]", root)
+                         for i, given in enumerate(files)]
+    for name in sources:
+        if name in catalog:
+            key = "meshes" if name in (config.get("meshes") or {}) else "pose_sets"
+            raise ValueError(f"config key {key}.{name}: mesh name {name!r} is used twice")
+    present = [s["file"] for entries in sources.values() for s in entries if Path(s["file"]).is_file()]
+    facts = mesh_file_facts(present, cache_file)
+    for name, entries in sources.items():
+        digests = [_digest(s, facts.get(s["file"])) for s in entries]
+        first = facts.get(entries[0]["file"]) or {}
+        if name in (config.get("meshes") or {}):
+            catalog[name] = {"kind": "file", "file": entries[0]["file"], "digest": digests[0],
+                             "given": config["meshes"][name]}
+        else:
+            catalog[name] = {"kind": "pose_set", "files": [s["file"] for s in entries],
+                             "digest": digests, "given": list(config["pose_sets"][name])}
+        catalog[name].update(facets=first.get("facets"), sources=entries)
+    for name, entry in (collections or {}).items():
+        if name in catalog:
+            raise ValueError(f"config key collections.{entry['collection']}: mesh name "
+                             f"{name!r} of {entry['file']} is taken; rename the other mesh")
+        catalog[name] = dict(entry)
     for family, members in (config.get("mesh_families") or {}).items():
         for name in members:
             if name not in catalog or catalog[name]["kind"] == "analytic":
@@ -201,21 +225,8 @@ def _number(x):
     return np.format_float_positional(float(x), trim="-")
 
 
-def _resolve(root, given):
-    path = Path(given)
-    return path if path.is_absolute() else (root / path)
-
-
-def _digest(path):
-    """Content hash of a mesh file (a params entry: the job reruns when the file changes)."""
-    try:
-        return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:16]
-    except OSError:
-        return "unreadable"
-
-
-def _facets(path):
-    try:
-        return len(load_mesh(path)[1])
-    except (MeshError, ValueError, OSError):
-        return None
+def _digest(source, facts):
+    """The content hash a job's params carry: the config's sha256, else the file's own."""
+    if source["sha256"]:
+        return source["sha256"][:16]
+    return facts["sha256"][:16] if facts and facts["sha256"] else "unreadable"

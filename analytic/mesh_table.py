@@ -6,7 +6,7 @@ from analytic import atomic_output, bounding_box_diagonal
 from analytic.read_ply import read_ply
 from analytic.workflow_step import run_step
 
-COLUMNS = ["mesh", "kind", "family", "shape", "a", "b", "c", "radius", "R", "r", "lambda", "mu",
+COLUMNS = ["mesh", "kind", "family", "collection", "shape", "a", "b", "c", "radius", "R", "r", "lambda", "mu",
            "mirror_of", "source", "facets", "vertices", "diagonal"]
 
 
@@ -39,19 +39,25 @@ def mesh_table(catalog, paths, out):
     for name, entry in catalog.items():
         twin = entry.get("mirror_of") or ""
         row = {"mesh": name, "kind": entry["kind"], "family": entry["family"],
-               "shape": entry.get("shape", ""),
+               "collection": entry.get("collection", ""), "shape": entry.get("shape", ""),
                "mirror_of": twin, **sizes[twin or name]}
         row.update(entry.get("params", {}))
         if entry.get("grid"):
             row["lambda"], row["mu"] = entry["grid"]
-        row["source"] = entry.get("given", "") if entry["kind"] == "file" else (
-            ", ".join(entry.get("given", [])) if entry["kind"] == "pose_set" else "analytic")
+        row["source"] = ", ".join(_origin(given, source) for given, source in zip(
+            entry["given"] if entry["kind"] == "pose_set" else [entry["given"]],
+            entry["sources"])) if entry["kind"] != "analytic" else "analytic"
         rows.append(row)
     frame = pd.DataFrame(rows, columns=COLUMNS)
     with atomic_output(out) as temporary:
         frame.to_csv(temporary, index=False, float_format="%.10g")
     print(f"{len(frame)} meshes -> {out}")
     return frame
+
+
+def _origin(given, source):
+    """The path as the config gives it, or the URL of a remote file."""
+    return source["url"] or given
 
 
 def _main(snakemake):

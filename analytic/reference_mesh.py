@@ -2,7 +2,8 @@
 
 import numpy as np
 
-from analytic import atomic_output, facet_truth, load_mesh, make_shape
+from analytic import atomic_output, facet_truth, load_benchmark_mesh, load_mesh, make_shape
+from analytic.download_mesh import check_sha256
 from analytic.workflow_step import run_step
 from analytic.write_ply import write_ply
 
@@ -14,8 +15,11 @@ def reference_mesh(spec, mesh_out, truth_out=None):
     ----------
     spec : dict
         An entry of :func:`analytic.mesh_catalog.mesh_catalog`: an analytic shape (built
-        with its ``params`` and ``resolution``) or a ``file`` / ``pose_set`` (its first
-        file, read with :func:`analytic.load_mesh` and written back in face order).
+        with its ``params`` and ``resolution``), a ``file`` (read with
+        :func:`analytic.load_benchmark_mesh`: vertex copies welded, a triangle soup refused)
+        or a ``pose_set`` (its first file, read with :func:`analytic.load_mesh`, unwelded
+        so that its poses keep the same vertices); written in face order. A file given with
+        a sha256 is checked against it first.
     mesh_out : str or Path
     truth_out : str or Path, optional
         For an analytic shape: ``(nf,)`` float64 .npy of the exact thickness g(f).
@@ -30,7 +34,15 @@ def reference_mesh(spec, mesh_out, truth_out=None):
         source = f"{spec['shape']} {spec['params']} {spec['resolution']}"
     else:
         path = spec["file"] if spec["kind"] == "file" else spec["files"][0]
-        V, F = load_mesh(path)
+        if spec["sources"][0]["sha256"]:
+            check_sha256(path, spec["sources"][0]["sha256"])
+        if spec["kind"] == "file":
+            V, F, merged = load_benchmark_mesh(path)
+            if merged:
+                print(f"{path}: merged {merged} copies of vertices (closer than 1e-10 of the "
+                      "bounding-box diagonal)")
+        else:
+            V, F = load_mesh(path)
         source = path
     write_ply(mesh_out, V, F)
     print(f"{source}: {len(F)} facets, {len(V)} vertices -> {mesh_out}")

@@ -11,6 +11,21 @@ definitions:
     description: Mesh resolution keywords of the shape's builder (sphere/ellipsoid n_lon, n_lat; torus n_u, n_v; articulated_figure n_torso, n_tail, iterations).
     additionalProperties: {type: integer, minimum: 3}
     default: {}
+  mesh_name:
+    type: string
+    pattern: "^[A-Za-z0-9_][A-Za-z0-9_.-]*$"
+    description: A mesh or collection name (a path component of results/); letters, digits, _ . -
+  mesh_file:
+    oneOf:
+      - {type: string, minLength: 1, description: "A mesh file: absolute, or relative to the repository root."}
+      - type: object
+        description: A public mesh file, downloaded once and checked against its sha256.
+        additionalProperties: false
+        required: [url, sha256]
+        properties:
+          url: {type: string, pattern: "^(https?|file)://", description: "http(s) or file URL of the mesh file; its extension names the format."}
+          sha256: {type: string, pattern: "^[0-9a-fA-F]{64}$", description: "The file's sha256 (sha256sum FILE)."}
+          local: {type: string, minLength: 1, description: "A path where a copy may already be (relative to the repository root), used instead of downloading when present and checked the same way."}
 properties:
   q:
     type: integer
@@ -139,14 +154,22 @@ properties:
           distortion or figure meshes, e.g. the plate): named meshes are always computed.
   meshes:
     type: object
-    description: Real meshes, name -> file (absolute, or relative to the repository root, e.g. ../shared/meshes/fish.obj).
+    description: Real meshes, name -> file (absolute, or relative to the repository root, e.g. ../shared/meshes/fish.obj), or a public file given by its URL and sha256 (downloaded once into results/downloads/, checked, kept), with an optional local copy used when present.
     default: {}
-    additionalProperties: {type: string}
+    propertyNames: {$ref: "#/definitions/mesh_name"}
+    additionalProperties: {$ref: "#/definitions/mesh_file"}
   pose_sets:
     type: object
-    description: Pose sets, name -> files with identical faces; the first file is the reference mesh, the others its poses (distortion pose_set, level = index).
+    description: Pose sets, name -> files with identical faces; the first file is the reference mesh, the others its poses (distortion pose_set, level = index). Each file as in meshes (a path, or url + sha256).
     default: {}
-    additionalProperties: {type: array, items: {type: string}, minItems: 2}
+    propertyNames: {$ref: "#/definitions/mesh_name"}
+    additionalProperties: {type: array, items: {$ref: "#/definitions/mesh_file"}, minItems: 2}
+  collections:
+    type: object
+    description: "Mesh collections, name -> a folder (every file under it) or a glob with ** and {a,b} (e.g. data/**/*.{obj,off,ply,stl}), relative to the repository root unless absolute. Every file becomes a mesh named NAME-its-path-below-the-folder (in the instability experiment and Figure 9(a)); a file that cannot be read or is refused (empty, not a mesh, a triangle soup) is a row of skipped.csv, never a failed run. A collection's name in benchmark_meshes, a distortion's meshes, ablation.meshes or mesh_families stands for all its meshes."
+    default: {}
+    propertyNames: {$ref: "#/definitions/mesh_name"}
+    additionalProperties: {type: string, minLength: 1}
   benchmark_meshes:
     type: array
     items: {type: string}

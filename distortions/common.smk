@@ -11,6 +11,21 @@ def pose_file(wildcards):
     return os.path.relpath(MESHES[wildcards.mesh]["files"][int(wildcards.level)])
 
 
+def pose_source(wildcards):
+    """How pose number ``level`` of a pose set arrives (:func:`analytic.mesh_source`)."""
+    return MESHES[wildcards.mesh]["sources"][int(wildcards.level)]
+
+
+def pose_download(wildcards):
+    """The downloaded file of a remote pose (none for a local one)."""
+    source = pose_source(wildcards)
+    return [source["file"]] if source["download"] else []
+
+
+def pose_sha256(wildcards):
+    return pose_source(wildcards)["sha256"] or ""
+
+
 def pose_digest(wildcards):
     return MESHES[wildcards.mesh]["digest"][int(wildcards.level)]
 

@@ -3,13 +3,14 @@
 import numpy as np
 
 from analytic import load_mesh
+from analytic.download_mesh import check_sha256
 from analytic.read_ply import read_ply
 from analytic.workflow_step import run_step
 from analytic.write_ply import write_ply
 from distortions import apply, one_to_one
 
 
-def distorted_mesh(reference, output, name, level, *, seed=0, pose_file=None):
+def distorted_mesh(reference, output, name, level, *, seed=0, pose_file=None, pose_sha256=None):
     """Distort the mesh in ``reference`` and write it to ``output`` (lossless PLY).
 
     Parameters
@@ -25,6 +26,8 @@ def distorted_mesh(reference, output, name, level, *, seed=0, pose_file=None):
         Seed of the distortion's random generator.
     pose_file : str or Path, optional
         For ``name == "pose_set"``: the pose, which must have the reference's faces.
+    pose_sha256 : str, optional
+        The pose file's sha256 when the config gives one (a remote pose): checked first.
 
     Returns
     -------
@@ -38,6 +41,8 @@ def distorted_mesh(reference, output, name, level, *, seed=0, pose_file=None):
     """
     V, F = read_ply(reference)
     if pose_file is not None:
+        if pose_sha256:
+            check_sha256(pose_file, pose_sha256)
         V2, F2 = load_mesh(pose_file)
         if F2.shape != F.shape or not np.array_equal(F2, F):
             raise ValueError(f"{pose_file}: its faces differ from the reference's "
@@ -59,7 +64,8 @@ def _main(snakemake):
     name = getattr(snakemake.wildcards, "distortion", POSE_SET)
     distorted_mesh(snakemake.input.mesh, snakemake.output.mesh, name, snakemake.wildcards.level,
                    seed=snakemake.params.seed,
-                   pose_file=getattr(snakemake.params, "pose_file", None))
+                   pose_file=getattr(snakemake.params, "pose_file", None),
+                   pose_sha256=getattr(snakemake.params, "pose_sha256", None))
 
 
 if "snakemake" in globals():

@@ -24,6 +24,7 @@ rule distort:
 rule pose_set_mesh:
     input:
         mesh="results/meshes/{mesh}/reference.ply",
+        downloads=pose_download,
     output:
         mesh=f"results/meshes/{{mesh}}/{POSE_SET}/{{level}}.ply",
     wildcard_constraints:
@@ -31,6 +32,7 @@ rule pose_set_mesh:
     params:
         seed=config["distortion_seed"],
         pose_file=pose_file,
+        pose_sha256=pose_sha256,
         digest=pose_digest,
         code=CODE["distortions"],
     log:

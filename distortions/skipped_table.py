@@ -1,4 +1,4 @@
-"""Workflow step: the distortion levels left out while the DAG was built, and why."""
+"""Workflow step: the meshes and distortion levels left out while the DAG was built, and why."""
 
 import pandas as pd
 
@@ -9,19 +9,21 @@ COLUMNS = ["mesh", "distortion", "level", "facets", "reason"]
 
 
 def skipped_table(skipped, out):
-    """Write ``skipped.csv`` (one row per skipped level; header only when none was).
+    """Write ``skipped.csv`` (one row per skipped mesh or level; header only when none was).
 
     Parameters
     ----------
     skipped : list of dict
-        From :func:`distortions.plan.plan`.
+        From :func:`analytic.mesh_collections` (a collection's file left out: ``distortion``
+        and ``level`` empty) and :func:`distortions.plan.plan`.
     out : str or Path
     """
     frame = pd.DataFrame(list(skipped), columns=COLUMNS)
     with atomic_output(out) as temporary:
         frame.to_csv(temporary, index=False)
     for row in skipped:
-        print(f"skipped {row['distortion']} at {row['level']} on {row['mesh']}: {row['reason']}")
+        what = f"{row['distortion']} at {row['level']} on" if row["distortion"] else "mesh"
+        print(f"skipped {what} {row['mesh']}: {row['reason']}")
     return frame
 
 

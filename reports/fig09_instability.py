@@ -16,7 +16,7 @@ def _diagonal(ax, values):
     ax.set_ylim(low, high)
 
 
-def fig09_instability(table, mesh, runs, png, pdf):
+def fig09_instability(table, mesh, runs, png, pdf, meshes=None):
     """(a) delta_SDF against t global instability of every reference mesh; (b) per facet.
 
     Parameters
@@ -29,6 +29,9 @@ def fig09_instability(table, mesh, runs, png, pdf):
     runs : dict
         ``{"t": path, "sdf": path}``: the reference runs of ``mesh``.
     png, pdf : str or Path
+    meshes : str or Path, optional
+        ``meshes.csv``: panel (a) colours each mesh by its collection, else its family
+        (analytic, mechanical, organic, ...), one colour of the tab10 map per group.
     """
     data = pd.read_csv(table)
     data = data[data["distortion"] == "none"]
@@ -37,9 +40,14 @@ def fig09_instability(table, mesh, runs, png, pdf):
     if "mirror_of" in data:
         mirrored = data.loc[data["mirror_of"].fillna("") != "", "mesh"].nunique()
     figure, (a, b) = plt.subplots(1, 2, figsize=(12, 5.2))
-    a.scatter(pivot["t"], pivot["sdf"], s=18, color=METHOD_COLOR["t"], alpha=0.8,
-              label=f"{len(pivot)} reference meshes" + (
-                  f" ({mirrored} mirrored grid cells: on their twin's point)" if mirrored else ""))
+    groups = _groups(meshes, pivot.index)
+    colours = plt.get_cmap("tab10")
+    for i, (group, members) in enumerate(groups.items()):
+        note = ""
+        if mirrored and group == "analytic":
+            note = f", {mirrored} mirrored grid cells on their twin's point"
+        a.scatter(pivot.loc[members, "t"], pivot.loc[members, "sdf"], s=18, alpha=0.8,
+                  color=colours(i % 10), label=f"{group}: {len(members)} meshes{note}")
     if mesh in pivot.index:
         a.scatter(pivot.loc[mesh, "t"], pivot.loc[mesh, "sdf"], s=60, facecolor="none",
                   edgecolor="k", label=f"{mesh} (panel b)")
@@ -50,7 +58,7 @@ def fig09_instability(table, mesh, runs, png, pdf):
     a.set_ylabel(f"global instability of {METHOD_LABEL['sdf']} (%)")
     a.set_title(f"(a) global instability $I^q$ per mesh: mean {pivot['t'].mean():.2f}% (t), "
                 f"{pivot['sdf'].mean():.2f}% (" + r"$\delta_{SDF}$)")
-    a.legend(loc="upper left")
+    a.legend(loc="best")
     local = {m: 100 * instability(np.load(p)).local for m, p in runs.items()}
     keep = np.isfinite(local["t"]) & np.isfinite(local["sdf"]) & (local["t"] > 0) & (local["sdf"] > 0)
     above = np.mean(local["sdf"][keep] > local["t"][keep]) * 100 if keep.any() else np.nan
@@ -69,9 +77,23 @@ def fig09_instability(table, mesh, runs, png, pdf):
     save_figure(figure, png, pdf)
 
 
+def _groups(meshes, names):
+    """Group label -> meshes of ``names``: the collection, else the family, else "meshes"."""
+    label = {}
+    if meshes is not None:
+        table = pd.read_csv(meshes, keep_default_na=False)
+        for _, row in table.iterrows():
+            label[row["mesh"]] = (f"collection {row['collection']}" if row.get("collection")
+                                  else row.get("family") or "meshes")
+    groups = {}
+    for name in names:
+        groups.setdefault(label.get(name, "meshes"), []).append(name)
+    return groups
+
+
 def _main(snakemake):
     fig09_instability(snakemake.input.table, snakemake.params.mesh, snakemake.params.runs,
-                      snakemake.output.png, snakemake.output.pdf)
+                      snakemake.output.png, snakemake.output.pdf, snakemake.input.meshes)
 
 
 if "snakemake" in globals():

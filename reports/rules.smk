@@ -72,6 +72,7 @@ rule fig09_instability:
     input:
         _files(_reference_runs(FIG["instability_mesh"])),
         table="results/tables/instability.csv",
+        meshes="results/tables/meshes.csv",
     output:
         png=_report("fig09_instability", "Accuracy and instability"),
         pdf="results/figures/fig09_instability.pdf",
