@@ -13,6 +13,7 @@ import os
 import sys
 from pathlib import Path
 
+from snakemake.exceptions import WorkflowError
 from snakemake.utils import validate
 
 # Estimate jobs set their own ray-casting threads; keep BLAS from oversubscribing the cores.
@@ -24,11 +25,12 @@ configfile: str(ROOT / "config" / "config.yaml")
 
 from analytic.workflow_config import alternatives, config_error, method_catalog
 
-# Stop before any job, with one line naming the first wrong key or value.
-_error = config_error(config, ROOT / "config" / "schema.yaml")
-if _error is not None:
-    sys.exit(_error)
-validate(config, str(ROOT / "config" / "schema.yaml"))  # fills in the defaults
+# Fill in the defaults; stop before any job with one line naming the first wrong key or value
+# (Snakemake's own message is a page of schema).
+try:
+    validate(config, str(ROOT / "config" / "schema.yaml"))
+except WorkflowError:
+    sys.exit(config_error(config, ROOT / "config" / "schema.yaml") or "config error: see config/schema.yaml")
 
 from analytic import expand_collection_names, mesh_collections
 from analytic.mesh_catalog import grid_mirror_is_exact, mesh_catalog
@@ -109,3 +111,4 @@ rule all:
         COLORED,
         "results/report.html",
     default_target: True
+    localrule: True

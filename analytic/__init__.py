@@ -21,6 +21,7 @@ from .mesh_collections import mesh_collections
 from .mesh_file_facts import mesh_file_facts
 from .mesh_source import mesh_source
 from .shape import SHAPES, make_shape
+from .shape_facets import shape_facets
 from .sphere import sphere, sphere_thickness
 from .torus import torus, torus_thickness
 from .weld_vertices import weld_vertices
@@ -48,6 +49,7 @@ __all__ = [
     "mesh_collections",
     "mesh_file_facts",
     "mesh_source",
+    "shape_facets",
     "signed_volume",
     "sphere",
     "sphere_thickness",

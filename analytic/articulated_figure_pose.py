@@ -4,7 +4,6 @@ import math
 from collections.abc import Mapping
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from .articulated_figure_parts import articulated_figure_parts
 from .articulated_skeleton import CAPSULE_NAMES, _arrays, _points, _surface_distances
@@ -127,6 +126,9 @@ def _rotation(name, value):
     if vector is None or vector.shape != (3,) or not np.all(np.isfinite(vector)):
         raise ValueError(f"angles[{name!r}] must be a finite angle in degrees (about +y) or a "
                          f"rotation vector of 3 finite numbers in degrees, got {value!r}")
+    # imported here: planning the DAG imports this package, and needs no scipy.spatial
+    from scipy.spatial.transform import Rotation
+
     return Rotation.from_rotvec(np.radians(vector)).as_matrix()
 
 

@@ -30,3 +30,31 @@ def mesh_downloads(wildcards):
 def download_url(wildcards):
     """Where results/downloads/SHA256.EXT comes from."""
     return DOWNLOADS[f"results/downloads/{wildcards.sha256}{wildcards.ext}"]["url"]
+
+
+# What a job on one mesh asks a cluster for (config "resources"; a local run ignores it). A
+# retried job (the profile's retries) asks for `attempt` times as much.
+RESOURCES = config["resources"]
+
+
+def _thousand_facets(mesh):
+    facets = MESHES[mesh]["facets"]
+    return (facets if facets is not None else RESOURCES["unknown_facets"]) / 1000
+
+
+def mesh_job_mem_mb(wildcards, attempt):
+    """Memory (MB) of a job on one mesh: the base plus a share per 1,000 facets."""
+    per_facets = RESOURCES["mem_mb_per_kfacet"] * _thousand_facets(wildcards.mesh)
+    return int(attempt * (RESOURCES["mem_mb"] + per_facets))
+
+
+def mesh_job_runtime(wildcards, attempt):
+    """Run time limit (minutes) of a job on one mesh that estimates nothing."""
+    return int(attempt * RESOURCES["runtime"])
+
+
+def estimate_runtime(wildcards, attempt):
+    """Run time limit (minutes) of an estimate job: q runs, longer on larger meshes."""
+    per_facets = (RESOURCES["estimate_runtime_per_kfacet"] * _thousand_facets(wildcards.mesh)
+                  * config["q"] / 4)
+    return int(attempt * (RESOURCES["runtime"] + per_facets))

@@ -8,7 +8,8 @@ import numpy as np
 from .facet_truth import THICKNESS
 from .mesh_file_facts import mesh_file_facts
 from .mesh_source import mesh_source
-from .shape import SHAPES, make_shape
+from .shape import SHAPES
+from .shape_facets import shape_facets
 
 
 def mesh_catalog(config, root, collections=None, cache_file=None):
@@ -34,7 +35,8 @@ def mesh_catalog(config, root, collections=None, cache_file=None):
     collections : dict, optional
         The accepted meshes of ``collections:`` (:func:`analytic.mesh_collections`).
     cache_file : str or Path, optional
-        Where :func:`analytic.mesh_file_facts` keeps what it read of the mesh files.
+        Where :func:`analytic.mesh_file_facts` keeps what it read of the mesh files;
+        :func:`analytic.shape_facets` keeps the analytic meshes' facet counts beside it.
 
     Returns
     -------
@@ -57,16 +59,17 @@ def mesh_catalog(config, root, collections=None, cache_file=None):
         Naming the config key: a name used twice, bad shape parameters.
     """
     root = Path(root)
+    facets_cache = None if cache_file is None else Path(cache_file).with_name("shape_facets.json")
     catalog = {}
     for name, entry in (config.get("analytic") or {}).items():
         catalog[name] = _analytic(f"analytic.{name}", entry["shape"], entry.get("params", {}),
-                                  entry.get("resolution", {}), None)
+                                  entry.get("resolution", {}), None, facets_cache)
     grid = config.get("ellipsoid_grid") or {}
     for lam in grid.get("lambda", []):
         for mu in grid.get("mu", []):
             params = {"a": float(lam), "b": float(mu), "c": float(grid.get("c", 1.0))}
             entry = _analytic("ellipsoid_grid", "ellipsoid", params, grid.get("resolution", {}),
-                              (float(lam), float(mu)))
+                              (float(lam), float(mu)), facets_cache)
             twin = next((n for n, e in catalog.items() if _same_mesh(e, entry)), None)
             if twin is not None:
                 catalog[twin]["grid"] = entry["grid"]
@@ -187,7 +190,7 @@ def _mirror_pairs(catalog, pinned):
     return pairs
 
 
-def _analytic(key, shape, params, resolution, grid):
+def _analytic(key, shape, params, resolution, grid, facets_cache):
     if shape not in SHAPES:
         raise ValueError(f"config key {key}.shape: unknown shape {shape!r}: choose one of "
                          f"{', '.join(sorted(SHAPES))}")
@@ -206,11 +209,11 @@ def _analytic(key, shape, params, resolution, grid):
     params = {p: float(params[p]) for p in expected}
     resolution = {p: int(v) for p, v in resolution.items()}
     try:
-        _, F = make_shape(shape, **params, **resolution)
+        facets = shape_facets(shape, params, resolution, facets_cache)
     except ValueError as error:
         raise ValueError(f"config key {key}: {error}") from None
     return {"kind": "analytic", "shape": shape, "params": params, "resolution": resolution,
-            "grid": grid, "mirror_of": None, "facets": len(F)}
+            "grid": grid, "mirror_of": None, "facets": facets}
 
 
 def _same_mesh(a, b):

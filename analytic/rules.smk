@@ -14,6 +14,9 @@ rule analytic_mesh:
     params:
         spec=mesh_spec,
         code=CODE["analytic"],
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=mesh_job_runtime,
     log:
         "results/logs/meshes/{mesh}.log",
     script:
@@ -30,6 +33,9 @@ rule file_mesh:
     params:
         spec=mesh_spec,
         code=CODE["analytic"],
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=mesh_job_runtime,
     log:
         "results/logs/meshes/{mesh}.log",
     script:
@@ -63,6 +69,7 @@ rule mesh_table:
     params:
         catalog=MESHES,
         code=CODE["analytic"],
+    localrule: True
     log:
         "results/logs/tables/meshes.log",
     script:
@@ -78,6 +85,9 @@ rule analytic_parts:
         mesh=alternatives(WITH_PARTS),
     params:
         code=CODE["analytic"],
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=mesh_job_runtime,
     log:
         "results/logs/meshes/{mesh}.parts.log",
     script:

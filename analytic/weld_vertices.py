@@ -1,9 +1,6 @@
 """Merge the copies of a vertex that a file stores once per facet (STL does, always)."""
 
 import numpy as np
-import scipy.sparse
-import scipy.sparse.csgraph
-from scipy.spatial import cKDTree
 
 from .bounding_box_diagonal import bounding_box_diagonal
 
@@ -35,6 +32,11 @@ def weld_vertices(V, F, tolerance=WELD_TOLERANCE):
     merged : int
         ``nv - nw``, the number of vertices merged away.
     """
+    # scipy only when welding: planning the DAG imports this package
+    import scipy.sparse
+    import scipy.sparse.csgraph
+    from scipy.spatial import cKDTree
+
     V = np.asarray(V, dtype=np.float64)
     F = np.asarray(F, dtype=np.int64)
     radius = tolerance * bounding_box_diagonal(V)

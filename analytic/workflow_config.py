@@ -5,6 +5,9 @@ import re
 import jsonschema
 import yaml
 
+#: libyaml's loader where PyYAML has it: every Snakemake process reads the schema.
+_LOADER = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
 
 def config_error(config, schema_path):
     """The one line that names the first wrong key or value of ``config``, or None.
@@ -23,7 +26,7 @@ def config_error(config, schema_path):
         unexpected top-level key).
     """
     with open(schema_path) as handle:
-        schema = yaml.safe_load(handle)
+        schema = yaml.load(handle, Loader=_LOADER)
     validator = jsonschema.Draft202012Validator(schema)
     error = jsonschema.exceptions.best_match(validator.iter_errors(config))
     if error is None:
@@ -77,7 +80,7 @@ def method_catalog(config, schema_path):
         Naming the config key: an unknown method, a bad variant parameter.
     """
     with open(schema_path) as handle:
-        schema = yaml.safe_load(handle)
+        schema = yaml.load(handle, Loader=_LOADER)
     catalog = {m: {"base": m, "parameters": dict(config[m]), "label": None} for m in BASE_METHODS}
     for name, variant in (config.get("variants") or {}).items():
         base = variant["base"]

@@ -152,6 +152,17 @@ properties:
           any other n_lon, or false, every cell is computed. The computed one is (lambda, mu)
           with lambda < mu, unless the other is a mesh the config names (analytic, benchmark,
           distortion or figure meshes, e.g. the plate): named meshes are always computed.
+  resources:
+    type: object
+    description: "What each job asks a cluster for (SLURM --mem, --time, --cpus-per-task through snakemake-executor-plugin-slurm; ignored by a local run). Jobs on one mesh (reference and distorted meshes, estimates, mappings, segmentations) add memory per 1,000 facets of the reference mesh; estimate jobs add run time per 1,000 facets, scaled by q/4; a retried job (retries in the profile) asks for attempt times the memory and run time."
+    additionalProperties: false
+    default: {}
+    properties:
+      mem_mb: {type: integer, minimum: 100, default: 1000, description: Memory of every job (MB).}
+      mem_mb_per_kfacet: {type: number, minimum: 0, default: 20, description: Extra memory per 1,000 facets (MB).}
+      runtime: {type: integer, minimum: 1, default: 30, description: Run time limit of every job (minutes).}
+      estimate_runtime_per_kfacet: {type: number, minimum: 0, default: 1.0, description: "Extra run time of an estimate job per 1,000 facets at q = 4 (minutes; measured at paper scale: at most 0.16 s per 1,000 facets and run)."}
+      unknown_facets: {type: integer, minimum: 1, default: 100000, description: Facets assumed for a mesh whose file is not there yet when the DAG is built (a download).}
   meshes:
     type: object
     description: Real meshes, name -> file (absolute, or relative to the repository root, e.g. ../shared/meshes/fish.obj), or a public file given by its URL and sha256 (downloaded once into results/downloads/, checked, kept), with an optional local copy used when present.

@@ -9,7 +9,9 @@ Every distortion is a module of this package with one function
 level means, for axis labels), and optionally ``CHANGES_POSE = True`` (a new pose of the same
 shape: the pose benchmark, Figures 10 and 11) and ``KEEPS_EDGES = False`` (the output shares
 no edge between facets, so it cannot be segmented). Registering one is adding its module name to
-``_NAMES``.
+``_NAMES``. Modules import their heavy libraries (pymeshlab, igl, scipy.spatial,
+fast_simplification) in the functions that use them: every process that plans the DAG (on a
+cluster, two per job) imports every distortion module to read these flags.
 """
 
 import importlib

@@ -1,8 +1,6 @@
 """pymeshlab's isotropic remeshing at a relative target edge length, shared by the remeshers."""
 
-import igl
 import numpy as np
-import pymeshlab
 
 from ._level import finite, out_of_range
 
@@ -11,6 +9,8 @@ RANGE = "remeshing target edge length (relative to the mean edge length) must be
 
 def isotropic(V, F, level):
     """The isotropically remeshed mesh as the current mesh of a new ``pymeshlab.MeshSet``."""
+    import pymeshlab
+
     relative = finite(level, RANGE)
     if relative <= 0:
         raise out_of_range(level, RANGE)
@@ -31,5 +31,7 @@ def isotropic(V, F, level):
 
 def mean_edge_length(V, F):
     """Mean length of the undirected edges of ``(V, F)``, each counted once."""
+    import igl
+
     E = igl.edges(np.asarray(F, dtype=np.int64))
     return float(np.linalg.norm(V[E[:, 0]] - V[E[:, 1]], axis=1).mean())

@@ -1,6 +1,5 @@
 """Uniform geometric noise along the vertex normals (Section 5.3.2)."""
 
-import igl
 import numpy as np
 
 from analytic import bounding_box_diagonal
@@ -34,6 +33,8 @@ def apply(V, F, level, rng):
     F2 : (m, 3) int
         A copy of ``F``.
     """
+    import igl
+
     s = finite(level, _RANGE)
     if s < 0:
         raise out_of_range(level, _RANGE)

@@ -1,7 +1,6 @@
 """Articulated bend: a new pose with the same connectivity (Section 5.3, Figure 11)."""
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from ._level import finite
 
@@ -40,6 +39,8 @@ def apply(V, F, level, rng):
     F2 : (m, 3) int
         A copy of ``F``.
     """
+    from scipy.spatial.transform import Rotation
+
     angle = finite(level, _RANGE)
     V = np.asarray(V, dtype=np.float64)
     low, high = V.min(axis=0), V.max(axis=0)

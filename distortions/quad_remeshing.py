@@ -20,7 +20,6 @@ mesh each border edge also gets the triangle joining it to its facet's centroid.
 """
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from ._level import finite, out_of_range
 from ._remesh import RANGE, isotropic
@@ -72,6 +71,8 @@ def _border(triangles, V2, corners):
     open mesh would lose a strip along its border. The centroids are the vertices of ``V2``
     from ``corners`` on, but not in facet order on an open mesh: they are found by position.
     """
+    from scipy.spatial import cKDTree
+
     heads = triangles.ravel()
     tails = np.roll(triangles, -1, axis=1).ravel()
     border = ~np.isin(tails * corners + heads, heads * corners + tails)

@@ -1,7 +1,6 @@
 """Rigid motion: a rotation and a translation (Section 5.3.1)."""
 
 import numpy as np
-from scipy.spatial.transform import Rotation
 
 from analytic import bounding_box_diagonal
 
@@ -37,6 +36,8 @@ def apply(V, F, level, rng):
     F2 : (m, 3) int
         A copy of ``F``.
     """
+    from scipy.spatial.transform import Rotation
+
     angle = finite(level, _RANGE)
     V = np.asarray(V, dtype=np.float64)
     centre = 0.5 * (V.min(axis=0) + V.max(axis=0))

@@ -15,6 +15,9 @@ rule distort:
     params:
         seed=config["distortion_seed"],
         code=CODE["distortions"],
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=mesh_job_runtime,
     log:
         "results/logs/distort/{mesh}/{distortion}/{level}.log",
     script:
@@ -35,6 +38,9 @@ rule pose_set_mesh:
         pose_sha256=pose_sha256,
         digest=pose_digest,
         code=CODE["distortions"],
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=mesh_job_runtime,
     log:
         f"results/logs/distort/{{mesh}}/{POSE_SET}/{{level}}.log",
     script:
@@ -46,6 +52,7 @@ rule skipped_table:
         "results/tables/skipped.csv",
     params:
         skipped=SKIPPED,
+    localrule: True
     log:
         "results/logs/tables/skipped.log",
     script:

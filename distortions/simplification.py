@@ -9,7 +9,6 @@ fast-simplification is about ten times faster and needs no MeshSet round trip.
 
 import math
 
-import fast_simplification
 import numpy as np
 
 from ._level import finite, out_of_range
@@ -48,6 +47,8 @@ def apply(V, F, level, rng):
         A level outside ``(0, 1]``, or a target below 100 facets (the benchmark's floor:
         coarser meshes no longer resemble the shape).
     """
+    import fast_simplification
+
     fraction = finite(level, _RANGE)
     if not 0.0 < fraction <= 1.0:
         raise out_of_range(level, _RANGE)

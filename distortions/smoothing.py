@@ -1,7 +1,6 @@
 """Taubin smoothing (Section 5.3.3, reference [12]), through pymeshlab."""
 
 import numpy as np
-import pymeshlab
 
 from ._level import finite, out_of_range
 
@@ -36,6 +35,8 @@ def apply(V, F, level, rng):
     F2 : (m, 3) int
         A copy of ``F``.
     """
+    import pymeshlab
+
     iterations = finite(level, _RANGE)
     if iterations < 0 or not iterations.is_integer():
         raise out_of_range(level, _RANGE)

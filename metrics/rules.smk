@@ -11,6 +11,9 @@ rule mapping:
         "results/mappings/{mesh}/{distortion}/{level}.npy",
     params:
         code=CODE["metrics"],
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=mesh_job_runtime,
     log:
         "results/logs/mappings/{mesh}/{distortion}/{level}.log",
     script:
@@ -25,6 +28,7 @@ rule accuracy_table:
     params:
         rows=ACCURACY_ROWS,
         code=CODE["metrics"],
+    localrule: True
     log:
         "results/logs/tables/accuracy.log",
     script:
@@ -39,6 +43,7 @@ rule instability_table:
     params:
         rows=INSTABILITY_ROWS,
         code=CODE["metrics"],
+    localrule: True
     log:
         "results/logs/tables/instability.log",
     script:
@@ -53,6 +58,7 @@ rule robustness_table:
     params:
         rows=ROBUSTNESS_ROWS,
         code=CODE["metrics"],
+    localrule: True
     log:
         "results/logs/tables/robustness.log",
     script:
@@ -68,6 +74,7 @@ rule ablation_table:
         rows=ABLATION_ROWS,
         bases=ABLATION_BASES,
         code=CODE["metrics"],
+    localrule: True
     log:
         "results/logs/tables/ablation.log",
     script:
@@ -82,6 +89,7 @@ rule scaling_table:
     params:
         rows=SCALING_ROWS,
         code=CODE["metrics"],
+    localrule: True
     log:
         "results/logs/tables/scaling.log",
     script:
@@ -96,6 +104,7 @@ rule runtime_table:
     params:
         rows=RUNTIME_ROWS,
         code=CODE["metrics"],
+    localrule: True
     log:
         "results/logs/tables/runtime.log",
     script:
@@ -117,6 +126,7 @@ rule summary_table:
         grid=GRID,
         remeshing=config["figures"]["remeshing"],
         code=CODE["metrics"],
+    localrule: True
     log:
         "results/logs/tables/summary.log",
     script:
@@ -133,6 +143,7 @@ rule segmentation_table:
         rows=SEGMENTATION_ROWS,
         code=CODE["metrics"],
         segmentation_code=CODE["segmentation"],  # the Rand index comes from segmentation/
+    localrule: True
     log:
         "results/logs/tables/segmentation.log",
     script:

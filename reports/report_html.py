@@ -105,7 +105,8 @@ def report_html(figures, tables, config, names, out, configfiles=(), invocation_
                      f"<p class='caption'>{captions.get(name, '')}</p></section>")
     parts.append("<h2>Tables</h2><p>Long form, in <code>results/tables/</code>: "
                  + ", ".join(f"<code>{n}.csv</code> ({len(f)} rows)" for n, f in t.items())
-                 + ". Skipped levels:</p>" + _frame(t["skipped"]) if "skipped" in t else "")
+                 + ". Skipped meshes (distortion empty) and levels:</p>" + _frame(t["skipped"])
+                 if "skipped" in t else "")
     parts.append("<h2>Config used</h2><p>Config files: " + ", ".join(
         f"<code>{html.escape(str(c))}</code>" for c in configfiles) + " (merged, defaults from "
         "<code>config/schema.yaml</code> filled in).</p><pre>"

@@ -15,6 +15,7 @@ rule fig05_k:
         mesh=_K_SWEEP["mesh"],
         sweep=K_SWEEP,
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig05_k.log",
     script:
@@ -31,6 +32,7 @@ rule fig06_gallery:
     params:
         meshes=GALLERY_PARAMS,
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig06_gallery.log",
     script:
@@ -46,6 +48,7 @@ rule fig07_sphere_torus:
     params:
         panels=FIG07_PANELS,
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig07_sphere_torus.log",
     script:
@@ -62,6 +65,7 @@ rule fig08_ellipsoids:
     params:
         methods=[m for m in ("t", "sdf") if m in METHODS],
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig08_ellipsoids.log",
     script:
@@ -80,6 +84,7 @@ rule fig09_instability:
         mesh=FIG["instability_mesh"],
         runs=_reference_runs(FIG["instability_mesh"]),
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig09_instability.log",
     script:
@@ -97,6 +102,7 @@ rule fig10_poses:
         poses=FIG10_POSES,
         methods=METHODS,
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig10_poses.log",
     script:
@@ -113,6 +119,7 @@ rule fig11_pose:
     params:
         poses=POSES,
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig11_pose.log",
     script:
@@ -135,6 +142,7 @@ rule fig_distortion:
         distortion=distortion_figure_name,
         closeup=distortion_figure_closeup,
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/{figure}.log",
     script:
@@ -155,6 +163,7 @@ rule fig16_remeshing:
         cases=REMESH_CASES,
         shown={"distortion": _SHOWN["distortion"], "level": _SHOWN["level"]} if _SHOWN else {},
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig16_remeshing.log",
     script:
@@ -175,6 +184,7 @@ rule fig17_segmentation:
         colored=FIG17_COLORED,
         methods=METHODS,
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig17_segmentation.log",
     script:
@@ -191,6 +201,7 @@ rule fig18_segment_counts:
         meshes=config["benchmark_meshes"],
         distortions=_FIG18,
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig18_segment_counts.log",
     script:
@@ -206,6 +217,7 @@ rule fig_segmentation_parts:
     params:
         mesh=SEG.get("parts_mesh"),
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig_segmentation_parts.log",
     script:
@@ -220,6 +232,7 @@ rule fig_ablation:
         pdf="results/figures/fig_ablation.pdf",
     params:
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig_ablation.log",
     script:
@@ -234,6 +247,7 @@ rule fig_runtime:
         pdf="results/figures/fig_runtime.pdf",
     params:
         code=CODE["reports"],
+    localrule: True
     log:
         "results/logs/figures/fig_runtime.log",
     script:
@@ -257,6 +271,7 @@ rule report_html:
                "segmentation_figure": SEG["figure"]},
         code=CODE["reports"],
         metrics_code=CODE["metrics"],  # the claims and families come from metrics.summary_table
+    localrule: True
     log:
         "results/logs/report.log",
     script:

@@ -14,6 +14,9 @@ rule segment_reference:
     params:
         settings=SEGMENTATION_SETTINGS,
         code=CODE["segmentation"],
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=mesh_job_runtime,
     log:
         "results/logs/segments/{mesh}/reference/{method}.log",
     benchmark:
@@ -32,6 +35,9 @@ rule segment_distorted:
     params:
         settings=SEGMENTATION_SETTINGS,
         code=CODE["segmentation"],
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=mesh_job_runtime,
     log:
         "results/logs/segments/{mesh}/{distortion}/{level}/{method}.log",
     benchmark:

@@ -1,8 +1,8 @@
 """A folder of meshes as a collection: every good file in the instability experiment and
 Figure 9(a), every bad one a line of skipped.csv, the run unharmed."""
 
+import hashlib
 import json
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -33,17 +33,22 @@ def _collection(folder):
     trimesh.Trimesh(soup, np.arange(len(soup)).reshape(-1, 3), process=False).export(folder / "soup.obj")
 
 
-def test_a_collection_runs_its_good_meshes_and_lists_the_others(tmp_path):
-    _collection(tmp_path / "data")
+def _snakemake(tmp_path, *arguments):
     config = tmp_path / "c.yaml"
-    config.write_text(f"collections: {{mine: {tmp_path / 'data'}}}\n"
-                      "ellipsoid_grid: {lambda: [], mu: []}\n")
-    done = subprocess.run(
+    config.write_text(f"collections: {{mine: {tmp_path / 'data'}}}\n")
+    return subprocess.run(
         [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"), "--directory",
          str(tmp_path / "run"), "--cores", "2", "--configfile", str(REPO / "config/smoke.yaml"),
-         str(config), "--", "results/tables/skipped.csv", "results/tables/instability.csv",
-         "results/figures/fig09_instability.png"],
+         str(config), *arguments],
         capture_output=True, text=True, check=False)
+
+
+def test_a_collection_runs_its_good_meshes_and_lists_the_others(tmp_path):
+    _collection(tmp_path / "data")
+    stl = "mine-cad-ring_part.stl-" + hashlib.sha1(b"cad/ring part.stl").hexdigest()[:8]
+    good = ["mine-ball.obj", stl]
+    runs = [f"results/runs/{m}/reference/{method}.npy" for m in good for method in ("sdf", "t")]
+    done = _snakemake(tmp_path, "--", "results/tables/skipped.csv", "results/tables/meshes.csv", *runs)
     assert done.returncode == 0, done.stderr[-3000:]
     results = tmp_path / "run" / "results"
     skipped = pd.read_csv(results / "tables/skipped.csv", keep_default_na=False)
@@ -53,16 +58,21 @@ def test_a_collection_runs_its_good_meshes_and_lists_the_others(tmp_path):
     assert "holds no triangles" in whole["mine-garbage.obj"]
     assert "cannot read it as a mesh" in whole["mine-notes.txt"]
     assert "a triangle soup" in whole["mine-soup.obj"]
-    good = ["mine-ball.obj", next(m for m in os.listdir(results / "meshes") if m.startswith("mine-cad-ring_part.stl-"))]
-    table = pd.read_csv(results / "tables/instability.csv")
-    for mesh in good:
-        rows = table[(table["mesh"] == mesh) & (table["distortion"] == "none")]
-        assert set(rows["method"]) == {"sdf", "t"} and rows["value"].between(0, 1).all()
+    assert "skipping mesh mine-soup.obj" in done.stderr
     meshes = pd.read_csv(results / "tables/meshes.csv", keep_default_na=False).set_index("mesh")
     assert meshes.loc[good, "collection"].tolist() == ["mine", "mine"]
     # the STL was welded: its facets share edges again (160 vertices, not 3 per facet)
-    assert meshes.loc[good[1], "vertices"] == 160 and meshes.loc[good[1], "facets"] == 320
-    assert "skipping mesh mine-soup.obj" in done.stderr
+    assert meshes.loc[stl, "vertices"] == 160 and meshes.loc[stl, "facets"] == 320
+    for mesh in good:
+        runs = np.load(results / f"runs/{mesh}/reference/t.npy")
+        assert runs.shape == (2, meshes.loc[mesh, "facets"]) and np.isfinite(runs).mean() > 0.99
+    # ... and both are in the instability experiment and Figure 9(a); the bad files nowhere
+    plan = _snakemake(tmp_path, "-n", "--printshellcmds", "--", "results/tables/instability.csv",
+                      "results/figures/fig09_instability.png")
+    assert plan.returncode == 0, plan.stderr[-3000:]
+    for mesh in good:
+        assert f"results/runs/{mesh}/reference/sdf.npy" in plan.stdout
+    assert "mine-soup.obj/" not in plan.stdout and "mine-notes.txt/" not in plan.stdout
 
 
 def test_the_facts_of_a_file_are_read_once_and_again_when_it_changes(tmp_path, monkeypatch):

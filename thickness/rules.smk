@@ -20,6 +20,10 @@ rule estimate_reference:
         first_seed=0,
         code=CODE["thickness"],
     threads: config["estimate_threads"]
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=estimate_runtime,
+        cpus_per_task=config["estimate_threads"],
     log:
         "results/logs/estimate/{mesh}/reference/{method}.log",
     benchmark:
@@ -42,6 +46,10 @@ rule estimate_floor:
         first_seed=config["q"],
         code=CODE["thickness"],
     threads: config["estimate_threads"]
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=estimate_runtime,
+        cpus_per_task=config["estimate_threads"],
     log:
         "results/logs/estimate/{mesh}/floor/{method}.log",
     benchmark:
@@ -64,6 +72,10 @@ rule estimate_distorted:
         first_seed=distorted_first_seed,
         code=CODE["thickness"],
     threads: config["estimate_threads"]
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=estimate_runtime,
+        cpus_per_task=config["estimate_threads"],
     log:
         "results/logs/estimate/{mesh}/{distortion}/{level}/{method}.log",
     benchmark:
@@ -85,6 +97,10 @@ rule estimate_k_sweep:
         parameters=config["t"],
         code=CODE["thickness"],
     threads: config["estimate_threads"]
+    resources:
+        mem_mb=mesh_job_mem_mb,
+        runtime=estimate_runtime,
+        cpus_per_task=config["estimate_threads"],
     log:
         "results/logs/estimate/{mesh}/k_sweep/{k}/t.log",
     benchmark:
