@@ -12,6 +12,11 @@ retries: 1                     # a failed or cancelled job is submitted once mor
 keep-going: true               # a failing mesh does not stop the others
 rerun-incomplete: true
 latency-wait: 60               # seconds for a job's outputs to appear on the shared file system
+# Job states from squeue, not sacct: sacct prints a cancelled job's state as "CANCELLED by
+# UID", which snakemake-executor-plugin-slurm 2.8 does not recognise (it waits for the job
+# forever); squeue prints "CANCELLED" and keeps finished jobs for MinJobAge (300 s by
+# default), longer than the plugin's longest wait between checks (180 s).
+slurm-status-command: squeue
 local-cores: 2                 # tables, figures and the report, on this machine
 cores: 1                       # CPUs of one SLURM job that runs a batch of jobs (below): the
                                # slurm-jobstep executor runs them one at a time (--jobs 1);
