@@ -1,0 +1,28 @@
+"""What each job asks a cluster for: memory and run time from the config and the mesh's size."""
+
+import re
+import subprocess
+import sys
+from pathlib import Path
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def test_jobs_ask_for_memory_and_time_by_the_meshs_facets(tmp_path):
+    config = tmp_path / "c.yaml"
+    config.write_text("resources: {mem_mb: 500, mem_mb_per_kfacet: 100, runtime: 10, "
+                      "estimate_runtime_per_kfacet: 2}\nestimate_threads: 2\n")
+    done = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"), "--directory",
+         str(tmp_path), "-n", "--configfile", str(REPO / "config/smoke.yaml"), str(config), "--",
+         "results/runs/figure/reference/t.npy", "results/meshes/figure/noise/0.03.ply"],
+        capture_output=True, text=True, check=False)
+    assert done.returncode == 0, done.stderr[-2000:]
+    jobs = {m.group(1): m.group(2) for m in re.finditer(
+        r"rule (\w+):\n(?:.*\n)*?\s+resources: ([^\n]+)", done.stdout)}
+    resources = {rule: dict(item.split("=", 1) for item in text.split(", ")) for rule, text in jobs.items()}
+    # the smoke figure has 4,456 facets: 500 + 100 x 4.456 MB; 10 + 2 x 4.456 x q/4 (q = 2) min
+    estimate = resources["estimate_reference"]
+    assert (estimate["mem_mb"], estimate["runtime"], estimate["cpus_per_task"]) == ("945", "14", "2")
+    assert (resources["distort"]["mem_mb"], resources["distort"]["runtime"]) == ("945", "10")
+    assert "mem_mb" in resources["analytic_mesh"]
