@@ -72,6 +72,10 @@ def signed_volume(V, F):
 
 def is_closed(F):
     """Whether every undirected edge is shared by exactly two facets."""
+    return bool(np.all(edge_facet_counts(F) == 2))
+
+
+def edge_facet_counts(F):
+    """``(ne,) int``: how many facets share each undirected edge of ``F`` (vertex indices)."""
     edges = np.sort(F[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
-    _, counts = np.unique(edges, axis=0, return_counts=True)
-    return bool(np.all(counts == 2))
+    return np.unique(edges, axis=0, return_counts=True)[1]

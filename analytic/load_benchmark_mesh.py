@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from .check_mesh import MeshError
+from .check_mesh import MeshError, edge_facet_counts
 from .load_mesh import load_mesh
 from .weld_vertices import weld_vertices
 
@@ -34,8 +34,7 @@ def load_benchmark_mesh(path):
     """
     V, F = load_mesh(path)
     V, F, merged = weld_vertices(V, F)
-    edges = np.sort(F[:, [0, 1, 1, 2, 2, 0]].reshape(-1, 2), axis=1)
-    if len(np.unique(edges, axis=0)) == len(edges):
+    if np.all(edge_facet_counts(F) == 1):
         raise MeshError(f"{path}: a triangle soup (no two of its {len(F)} facets share an edge, "
                         "even with coincident vertices merged); the benchmark needs a "
                         "connected surface: repair it first, e.g. with MeshLab's "

@@ -4,6 +4,7 @@ import sys
 
 from .collection_files import collection_files
 from .mesh_file_facts import mesh_file_facts
+from .mesh_source import mesh_source
 
 
 def mesh_collections(config, root, cache_file=None):
@@ -57,15 +58,15 @@ def mesh_collections(config, root, cache_file=None):
             files = {}
         facts = mesh_file_facts([str(p) for p in files.values()], cache_file)
         members[collection] = []
+        key = f"collections.{collection}"
         for name, path in files.items():
             fact = facts[str(path)]
             if fact["error"] is not None:
                 skipped.append({"mesh": name, "distortion": "", "level": "", "facets": None,
                                 "reason": fact["error"]})
                 continue
-            source = {"file": str(path), "url": None, "sha256": None, "download": None}
             meshes[name] = {"kind": "file", "file": str(path), "collection": collection,
                             "given": str(path), "digest": fact["sha256"][:16],
-                            "facets": fact["facets"], "sources": [source]}
+                            "facets": fact["facets"], "sources": [mesh_source(str(path), key, root)]}
             members[collection].append(name)
     return meshes, skipped, members

@@ -4,6 +4,7 @@ import numpy as np
 
 from analytic import atomic_output, facet_truth, load_benchmark_mesh, load_mesh, make_shape
 from analytic.download_mesh import check_sha256
+from analytic.weld_vertices import WELD_TOLERANCE
 from analytic.workflow_step import run_step
 from analytic.write_ply import write_ply
 
@@ -39,8 +40,8 @@ def reference_mesh(spec, mesh_out, truth_out=None):
         if spec["kind"] == "file":
             V, F, merged = load_benchmark_mesh(path)
             if merged:
-                print(f"{path}: merged {merged} copies of vertices (closer than 1e-10 of the "
-                      "bounding-box diagonal)")
+                print(f"{path}: merged {merged} copies of vertices (closer than "
+                      f"{WELD_TOLERANCE:g} of the bounding-box diagonal)")
         else:
             V, F = load_mesh(path)
         source = path

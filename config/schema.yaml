@@ -161,7 +161,7 @@ properties:
       mem_mb: {type: integer, minimum: 100, default: 1000, description: Memory of every job (MB).}
       mem_mb_per_kfacet: {type: number, minimum: 0, default: 20, description: Extra memory per 1,000 facets (MB).}
       runtime: {type: integer, minimum: 1, default: 30, description: Run time limit of every job (minutes).}
-      estimate_runtime_per_kfacet: {type: number, minimum: 0, default: 1.0, description: "Extra run time of an estimate job per 1,000 facets at q = 4 (minutes; measured at paper scale: at most 0.16 s per 1,000 facets and run)."}
+      estimate_runtime_per_kfacet: {type: number, minimum: 0, default: 1.0, description: "Extra run time of an estimate job per 1,000 facets at q = 4 (minutes). Measured at paper scale (435 estimate jobs timed here): the longest took 212 s (t on the 22,490-facet figure with 3% noise); t's time is set mostly by its cloud (n_tilde), so even 160-facet meshes take 10-20 s."}
       unknown_facets: {type: integer, minimum: 1, default: 100000, description: Facets assumed for a mesh whose file is not there yet when the DAG is built (a download).}
   meshes:
     type: object
