@@ -34,6 +34,7 @@ except WorkflowError:
 
 from analytic import expand_collection_names, mesh_collections
 from analytic.mesh_catalog import grid_mirror_is_exact, mesh_catalog
+from analytic.software_environment import environment_mismatch, lock_sha256, write_environment
 from analytic.source_hash import source_hash
 from distortions import names as _distortion_names
 from distortions.plan import POSE_SET, ablation_plan, plan
@@ -89,11 +90,16 @@ wildcard_constraints:
 # The report states the wall time of the invocation that wrote it; a dry run or a lint run
 # never gets here, so it cannot move this clock.
 INVOCATION_STARTED = "results/.invocation_started"
+# The lock's hash and every installed version, for each invocation that computes something.
+ENVIRONMENT_RECORD = "results/logs/environment.json"
 
 
 onstart:
     Path(INVOCATION_STARTED).parent.mkdir(parents=True, exist_ok=True)
     Path(INVOCATION_STARTED).write_text(datetime.datetime.now().isoformat())
+    _mismatch = environment_mismatch(write_environment(ENVIRONMENT_RECORD, ROOT / "uv.lock"))
+    if _mismatch:
+        print(f"warning: {_mismatch}", file=sys.stderr)
 
 
 include: "analytic/rules.smk"

@@ -19,9 +19,11 @@ from .load_benchmark_mesh import load_benchmark_mesh
 from .load_mesh import load_mesh
 from .mesh_collections import mesh_collections
 from .mesh_file_facts import mesh_file_facts
+from .mesh_fingerprint import mesh_fingerprint
 from .mesh_source import mesh_source
 from .shape import SHAPES, make_shape
 from .shape_facets import shape_facets
+from .software_environment import software_environment
 from .sphere import sphere, sphere_thickness
 from .torus import torus, torus_thickness
 from .weld_vertices import weld_vertices
@@ -48,9 +50,11 @@ __all__ = [
     "make_shape",
     "mesh_collections",
     "mesh_file_facts",
+    "mesh_fingerprint",
     "mesh_source",
     "shape_facets",
     "signed_volume",
+    "software_environment",
     "sphere",
     "sphere_thickness",
     "torus",

@@ -17,6 +17,7 @@ import time
 import traceback
 
 from .check_mesh import MeshError
+from .software_environment import environment_log_line
 
 #: User mistakes (a bad mesh file, a level out of range, a failing estimate with a reason):
 #: one line in the log, no traceback. Anything else is a bug and keeps its traceback.
@@ -33,8 +34,9 @@ def run_step(snakemake, main):
     main : callable
         Takes ``snakemake``; raises on failure.
 
-    Exits with status 1 after writing ``error: <message>`` as the last line of the log when
-    ``main`` raises one of :data:`EXPECTED`.
+    The log's first line names the lock (its SHA-256) and the versions of the libraries that
+    move the numbers. Exits with status 1 after writing ``error: <message>`` as the last line
+    of the log when ``main`` raises one of :data:`EXPECTED`.
     """
     log = snakemake.log[0] if len(snakemake.log) else None
     threads = str(max(1, int(getattr(snakemake, "threads", 1) or 1)))
@@ -45,6 +47,8 @@ def run_step(snakemake, main):
         contextlib.redirect_stdout(stream or sys.stdout),
         contextlib.redirect_stderr(stream or sys.stderr),
     ):
+        # which lock and library versions computed this output (README "Reproducibility")
+        print(environment_log_line())
         began = time.perf_counter()
         try:
             main(snakemake)

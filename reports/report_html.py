@@ -3,7 +3,6 @@
 import base64
 import datetime
 import html
-import importlib.metadata
 import platform
 from pathlib import Path
 
@@ -12,6 +11,12 @@ import pandas as pd
 import yaml
 
 from analytic import atomic_output
+from analytic.software_environment import (
+    LOCK,
+    LOG_PREFIX,
+    environment_mismatch,
+    software_environment,
+)
 from analytic.workflow_step import run_step
 from distortions import pose_distortions
 from metrics.paper_reference import (
@@ -26,8 +31,9 @@ from metrics.paper_reference import (
 )
 from reports.ablation_findings import ablation_findings
 
-PACKAGES = ("numpy", "scipy", "trimesh", "embreex", "libigl", "pymeshlab",
-            "fast-simplification", "pandas", "matplotlib", "snakemake", "thickness-bench")
+PACKAGES = ("numpy", "scipy", "trimesh", "embreex", "libigl", "pymeshlab", "manifold3d",
+            "fast-simplification", "pymaxflow", "pandas", "matplotlib", "snakemake",
+            "thickness-bench")
 TITLES = {
     "fig05_k": "Figure 5 - the influence of k",
     "fig06_gallery": "Figure 6 - the meshes coloured by t",
@@ -56,7 +62,8 @@ PAPER_EXPERIMENT = {"noise": "noise", "smoothing": "smoothing", "soup": "soup",
 PAPER_BOTH_METHODS = pose_distortions()
 
 
-def report_html(figures, tables, config, names, out, configfiles=(), invocation_started=None):
+def report_html(figures, tables, config, names, out, configfiles=(), invocation_started=None,
+                lock=LOCK, logs=None):
     """Write the report: summary table, every figure with its caption, config, versions.
 
     Captions say what the paper found (SPEC section 9) and what we measured, with our
@@ -78,6 +85,11 @@ def report_html(figures, tables, config, names, out, configfiles=(), invocation_
     invocation_started : str or Path, optional
         File holding the ISO start time of the Snakemake invocation writing the report
         (the workflow's ``onstart`` writes it); the page states the wall time since then.
+    lock : str or Path
+        The ``uv.lock`` the environment is compared with; the page gives its SHA-256.
+    logs : str or Path, optional
+        The jobs' log folder (``results/logs``): the page says which locks their first lines
+        name, so results computed under another environment show.
     """
     t = {name: pd.read_csv(path) for name, path in tables.items()}
     families = _families(t)
@@ -111,7 +123,7 @@ def report_html(figures, tables, config, names, out, configfiles=(), invocation_
         f"<code>{html.escape(str(c))}</code>" for c in configfiles) + " (merged, defaults from "
         "<code>config/schema.yaml</code> filled in).</p><pre>"
         + html.escape(yaml.safe_dump(_plain(config), sort_keys=False)) + "</pre>")
-    parts.append("<h2>Software</h2>" + _versions() + "</body></html>")
+    parts.append("<h2 id='software'>Software</h2>" + _software(lock, logs) + "</body></html>")
     with atomic_output(out) as temporary:
         Path(temporary).write_text("\n".join(parts), encoding="utf-8")
     print(f"-> {out}")
@@ -641,16 +653,49 @@ def _floors_phrase(floor, members):
         f"{_pct(floor_of[m])} ({_LABEL[m]})" for m in ("sdf", "t") if m in floor_of))
 
 
-def _versions():
-    rows = [("python", platform.python_version())]
+def _software(lock, logs):
+    """The lock's hash, whether the installed versions are the lock's, which locks the jobs ran
+    under, then the versions of the packages that move the numbers."""
+    environment = software_environment(lock)
+    digest = environment["lock_sha256"]
+    mismatch = environment_mismatch(environment)
+    facts = [f"<code>uv.lock</code> SHA-256: <code>{digest or 'none'}</code>",
+             ("installed packages: <b class='v-holds'>exactly the lock's versions</b>"
+              if mismatch is None else f"<b class='v-does-not-hold'>{html.escape(mismatch)}</b>")]
+    if logs is not None:
+        facts.append(_job_locks(logs, digest))
+    rows = [("python", environment["python"])]
     for package in PACKAGES:
-        try:
-            rows.append((package, importlib.metadata.version(package)))
-        except importlib.metadata.PackageNotFoundError:
-            rows.append((package, "not installed"))
-    rows.append(("platform", platform.platform()))
-    return "<table class='small'>" + "".join(
-        f"<tr><td>{html.escape(a)}</td><td>{html.escape(b)}</td></tr>" for a, b in rows) + "</table>"
+        rows.append((package, environment["packages"].get(_normalised(package), "not installed")))
+    rows.append(("platform", environment["platform"]))
+    return ("<ul class='facts'>" + "".join(f"<li>{f}</li>" for f in facts) + "</ul>"
+            "<table class='small'>" + "".join(
+                f"<tr><td>{html.escape(a)}</td><td>{html.escape(b)}</td></tr>" for a, b in rows)
+            + "</table><p class='small'>Every installed version: "
+            "<code>results/logs/environment.json</code>.</p>")
+
+
+def _job_locks(logs, digest):
+    """Which locks the jobs' logs name on their first line (one, this page's, when all is well)."""
+    counts = {}
+    for log in Path(logs).rglob("*.log"):
+        with open(log, errors="replace") as handle:
+            first = handle.readline()
+        if first.startswith(LOG_PREFIX):
+            job_lock = first[len(LOG_PREFIX):].split(";")[0].strip()
+            counts[job_lock] = counts.get(job_lock, 0) + 1
+    if not counts:
+        return "no job log names a lock"
+    if list(counts) == [digest]:
+        return f"all {counts[digest]} job logs name this lock"
+    listed = ", ".join(f"<code>{html.escape(k[:16])}</code> ({n} jobs)"
+                       for k, n in sorted(counts.items(), key=lambda kv: -kv[1]))
+    return ("<b class='v-does-not-hold'>the job logs name several locks</b> (results computed "
+            f"under different environments are mixed; rerun them): {listed}")
+
+
+def _normalised(name):
+    return name.lower().replace("_", "-").replace(".", "-")
 
 
 _HEAD = """<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">
@@ -675,7 +720,8 @@ def _main(snakemake):
     figures = dict(zip(snakemake.params.figures, snakemake.input.figures))
     report_html(figures, tables, snakemake.params.config, snakemake.params.names,
                 snakemake.output[0], snakemake.params.configfiles,
-                snakemake.params.invocation_started)
+                snakemake.params.invocation_started, snakemake.params.lock,
+                snakemake.params.logs)
 
 
 if "snakemake" in globals():

@@ -265,6 +265,9 @@ rule report_html:
         config=config,
         configfiles=[str(p) for p in workflow.configfiles],
         invocation_started=INVOCATION_STARTED,
+        lock=str(ROOT / "uv.lock"),
+        lock_sha256=lock_sha256(ROOT / "uv.lock"),  # a new lock rewrites the page
+        logs="results/logs",
         names={"sphere": FIG["sphere"], "torus": FIG["torus"], "remeshing": FIG["remeshing"],
                "instability_mesh": FIG["instability_mesh"], "poses": FIG["poses"],
                "k_sweep": FIG["k_sweep"] if K_SWEEP else None,

@@ -14,6 +14,7 @@ import pytest
 import trimesh
 
 from analytic import make_shape, mesh_source
+from analytic.software_environment import LOG_PREFIX
 
 REPO = Path(__file__).resolve().parents[1]
 #: A well-formed sha256 that no test file has.
@@ -106,7 +107,8 @@ def test_a_local_copy_is_used_when_present_and_checked_the_same_way(tmp_path):
     assert not (run / "results/downloads").exists()
     log = (run / "results/logs/meshes/wrong.log").read_text().strip().splitlines()
     shown = os.path.relpath(tmp_path / "ball.obj", run)
-    assert log == [(f"error: {shown} has sha256 {good}, the config expects {WRONG}: replace "
+    assert log[0].startswith(LOG_PREFIX)
+    assert log[1:] == [(f"error: {shown} has sha256 {good}, the config expects {WRONG}: replace "
                     "the file or correct the config's sha256")]
 
 

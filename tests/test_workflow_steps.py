@@ -10,6 +10,7 @@ import pytest
 from analytic import make_shape
 from analytic.mesh_catalog import mesh_catalog
 from analytic.read_ply import read_ply
+from analytic.software_environment import LOG_PREFIX
 from analytic.source_hash import source_hash
 from analytic.write_ply import write_ply
 from distortions import apply
@@ -87,8 +88,10 @@ def test_an_unreadable_mesh_fails_its_own_job_with_one_line(tmp_path):
         capture_output=True, text=True, check=False)
     assert done.returncode != 0
     log = (tmp_path / "results/logs/meshes/broken.log").read_text().strip().splitlines()
-    assert len(log) == 1 and log[0].startswith("error: ") and "broken.obj" in log[0]
-    assert "Traceback" not in log[0]
+    # the environment line, then the one error line
+    assert len(log) == 2 and log[0].startswith(LOG_PREFIX)
+    assert log[1].startswith("error: ") and "broken.obj" in log[1]
+    assert "Traceback" not in "".join(log)
     assert not (tmp_path / "results/meshes/broken/reference.ply").exists()
     # --keep-going finished the independent job
     assert (tmp_path / "results/meshes/sphere/reference.ply").exists()

@@ -22,12 +22,24 @@ instead of 0.8 for t fails 32 cells (accuracy, instability and robustness of t),
 the perturbed run passes every cell.
 """
 
+import importlib.metadata
 import json
+from pathlib import Path
 
 import pandas as pd
 import pytest
 
+from analytic import articulated_figure
+from analytic.mesh_fingerprint import mesh_fingerprint
+
 from .smoke import global_figures, run_smoke_tables
+
+#: The articulated figure's mesh at the default and at the smoke profile's arguments, as the
+#: baseline was computed on it; regenerated with the baseline (``--force-regen``).
+FIGURE_FINGERPRINTS = Path(__file__).with_suffix("") / "figure_fingerprints.json"
+FIGURE_ARGUMENTS = {"default": {}, "smoke": {"n_torso": 36, "n_tail": 8, "iterations": 5}}
+#: The libraries that build the figure: its union (manifold3d) and its remeshing (pymeshlab).
+FIGURE_LIBRARIES = ("manifold3d", "pymeshlab")
 
 #: Relative tolerances per column, from the perturbation study in the module docstring.
 TOLERANCES = {
@@ -47,12 +59,69 @@ TOLERANCES = {
 }
 
 
+def _libraries():
+    return {name: importlib.metadata.version(name) for name in FIGURE_LIBRARIES}
+
+
+def _check_figures(force_regen):
+    """Fail with one line naming the libraries when the figure is not the baseline's mesh.
+
+    The figure is a manifold3d union remeshed by pymeshlab: a new version of either
+    triangulates it differently (manifold3d 4.0.0 gives 22,596 facets at the default
+    arguments where 3.5.4 gives 22,490), and every figure row of the baseline moves. That is
+    a change of environment, not of our code, and this says so before any number is compared.
+    """
+    found = {name: mesh_fingerprint(*articulated_figure(**arguments))
+             for name, arguments in FIGURE_ARGUMENTS.items()}
+    if force_regen:
+        FIGURE_FINGERPRINTS.write_text(json.dumps(
+            {"figures": found, "libraries": _libraries()}, indent=1) + "\n")
+        return
+    expected = json.loads(FIGURE_FINGERPRINTS.read_text())
+    for name, arguments in FIGURE_ARGUMENTS.items():
+        have, want = found[name], expected["figures"][name]
+        if have != want:
+            then = ", ".join(f"{k} {v}" for k, v in expected["libraries"].items())
+            here = ", ".join(f"{k} {v}" for k, v in _libraries().items())
+            pytest.fail(
+                f"the articulated figure at {name} arguments {arguments} is not the mesh the "
+                f"baseline was computed on ({have['facets']} facets, hash {have['sha256']} "
+                f"here under {here}; {want['facets']} facets, hash {want['sha256']} under "
+                f"{then}): install the lock (`uv sync --locked --extra test`), or, moving the "
+                "lock on purpose, regenerate the baseline (`.ci/refresh-lock --regen`)",
+                pytrace=False)
+
+
+def test_the_articulated_figure_is_the_mesh_of_the_baseline(request):
+    _check_figures(request.config.getoption("force_regen"))
+
+
+def test_a_figure_built_by_other_libraries_fails_with_one_line_naming_them(tmp_path, monkeypatch):
+    recorded = json.loads(FIGURE_FINGERPRINTS.read_text())
+    # as the committed fingerprints would read had manifold3d 4.0.0 made them
+    recorded["figures"]["default"] = {"facets": 22596, "vertices": 11300, "sha256": "0" * 16}
+    recorded["libraries"]["manifold3d"] = "4.0.0"
+    other = tmp_path / "figure_fingerprints.json"
+    other.write_text(json.dumps(recorded))
+    monkeypatch.setitem(globals(), "FIGURE_FINGERPRINTS", other)
+    with pytest.raises(pytest.fail.Exception) as failure:
+        _check_figures(force_regen=False)
+    message = str(failure.value)
+    here = importlib.metadata.version("manifold3d")
+    assert "\n" not in message and "at default arguments {}" in message
+    assert "(22490 facets, hash" in message and f"under manifold3d {here}, pymeshlab" in message
+    assert "22596 facets, hash 0000000000000000 under manifold3d 4.0.0" in message
+    assert "uv sync --locked" in message
+
+
 @pytest.fixture(scope="module")
 def smoke_tables(tmp_path_factory):
     return run_smoke_tables(tmp_path_factory.mktemp("smoke"))
 
 
-def test_smoke_global_figures(smoke_tables, dataframe_regression):
+def test_smoke_global_figures(smoke_tables, dataframe_regression, request):
+    # the cause first: a figure built by other libraries moves its rows, whatever our code does
+    _check_figures(request.config.getoption("force_regen"))
     frame = global_figures(smoke_tables)
     assert len(frame) > 20, "the smoke profile lost its experiments"
     dataframe_regression.check(frame, basename="smoke_global_figures", tolerances=TOLERANCES)
