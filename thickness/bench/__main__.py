@@ -1,4 +1,4 @@
-"""``python -m thickness.bench``: the compiled core against bare Embree and the numpy path.
+"""``python -m thickness.bench``: the estimators' time against bare Embree on the same rays.
 
 For the paper's 1,740-facet sphere, a 19,800-facet ellipsoid and, when ``../shared/meshes``
 is there, the armadillo and the three lion poses, at Table 3 settings and seed 0, on 1 and
@@ -9,11 +9,12 @@ on 2 threads, it prints per mesh and method:
   is logged in a second run and cast again with nothing around the calls, in the same
   calls (single rays, 16-ray packets) on the same number of threads; ``in embree`` is
   ``bare s / core s``;
-- ``numpy s``: the wall time of the numpy implementation the core replaced
-  (``thickness.bench.numpy_path``), ``speed-up`` its ratio to the core, and ``max rel``
-  the largest relative difference between the two results;
 - for delta_SDF, ``libigl s``: libigl's ``shape_diameter_function`` (Embree too) on the same
   facet centroids with the same number of rays per facet.
+
+The numpy implementation the core replaced is gone; its results on the test meshes are kept
+in ``tests/data/numpy_path_seed0.npz``, which ``tests/test_thickness_core.py`` compares with
+the core's.
 """
 
 import argparse
@@ -31,7 +32,6 @@ from ..facet_frames import facet_frames
 from ..ray_caster import RayCaster
 from ..robust import robust
 from ..sdf import sdf
-from .numpy_path import robust_numpy_path
 
 SHARED_MESHES = Path(__file__).resolve().parents[3] / "shared" / "meshes"
 REAL_MESHES = ("armadillo.obj", "lion_pose0.obj", "lion_pose1.obj", "lion_pose2.obj")
@@ -72,25 +72,15 @@ def libigl_sdf_seconds(V, F, rays):
     return time.perf_counter() - began
 
 
-def relative_difference(a, b):
-    both = ~np.isnan(a) & ~np.isnan(b)
-    if not np.array_equal(np.isnan(a), np.isnan(b)):
-        return np.inf
-    return float(np.max(np.abs(a[both] - b[both]) / np.abs(b[both]))) if both.any() else 0.0
-
-
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m thickness.bench", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, nargs="+", default=[2, 1])
-    parser.add_argument("--no-numpy", action="store_true",
-                        help="skip the numpy path (it takes several times longer)")
     args = parser.parse_args(argv)
     meshes = bench_meshes()
     header = (f"{'mesh':24} {'facets':>7} {'method':6} {'n':>7} {'k':>5} {'rays':>10} "
-              f"{'core s':>7} {'bare s':>7} {'in embree':>9} {'numpy s':>8} {'speed-up':>8} "
-              f"{'max rel':>8} {'libigl s':>8}")
+              f"{'core s':>7} {'bare s':>7} {'in embree':>9} {'libigl s':>8}")
     for threads in args.threads:
         os.environ["THICKNESS_THREADS"] = str(threads)
         print(f"\nthreads: {threads}")
@@ -98,22 +88,13 @@ def main(argv=None):
         for name, (V, F) in meshes.items():
             for method in ("t", "sdf"):
                 estimator = robust if method == "t" else sdf
-                values, info = estimator(V, F, seed=args.seed, return_info=True)
+                _, info = estimator(V, F, seed=args.seed, return_info=True)
                 rays, bare = bare_seconds(V, F, estimator, threads, seed=args.seed)
-                numpy_s = speed_up = difference = libigl = "-"
-                if method == "t" and not args.no_numpy:
-                    began = time.perf_counter()
-                    reference = robust_numpy_path(V, F, seed=args.seed)
-                    seconds = time.perf_counter() - began
-                    numpy_s, speed_up = f"{seconds:.2f}", f"{seconds / info['seconds']:.2f}"
-                    difference = f"{relative_difference(values, reference):.1e}"
-                if method == "sdf":
-                    libigl = f"{libigl_sdf_seconds(V, F, 31):.2f}"
+                libigl = f"{libigl_sdf_seconds(V, F, 31):.2f}" if method == "sdf" else "-"
                 print(
                     f"{name:24} {len(F):>7} {method:6} {info['n']:>7} {info['k'] or '-'!s:>5} "
                     f"{rays:>10} {info['seconds']:>7.2f} {bare:>7.2f} "
-                    f"{bare / info['seconds']:>9.0%} {numpy_s:>8} {speed_up:>8} "
-                    f"{difference:>8} {libigl:>8}",
+                    f"{bare / info['seconds']:>9.0%} {libigl:>8}",
                     flush=True,
                 )
 
