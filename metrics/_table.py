@@ -1,5 +1,7 @@
 """Writing the workflow's tables: long form, deterministic text, atomic."""
 
+import json
+
 import numpy as np
 import pandas as pd
 
@@ -31,6 +33,12 @@ def load_runs(path):
     return runs
 
 
+def load_json(path):
+    """The object of a JSON file (an estimate or segmentation job's ``info``)."""
+    with open(path) as handle:
+        return json.load(handle)
+
+
 def key_columns(row):
     """The ``mesh, distortion, level, method`` columns of the table row of a workflow row."""
     return {"mesh": row["mesh"], "distortion": row["distortion"],
@@ -40,3 +48,24 @@ def key_columns(row):
 def metric_columns(metric):
     """The ``value, left_out, facets`` columns of a :class:`metrics.result.Metric`."""
     return {"value": metric.global_value, "left_out": metric.left_out, "facets": metric.facets}
+
+
+def tabulate(rows, columns, out, values):
+    """Write a step's table: one row per workflow row, its key columns and ``values(row)``.
+
+    Parameters
+    ----------
+    rows : iterable of dict
+        The workflow rows, each with ``mesh, distortion, level, method`` (:func:`key_columns`).
+    columns : list of str
+        The table's columns, in order.
+    out : str or Path
+    values : callable
+        ``values(row) -> dict``: the table row's other columns, computed from the row's files.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The table as written.
+    """
+    return write_table(({**key_columns(row), **values(row)} for row in rows), columns, out)

@@ -4,7 +4,7 @@ import numpy as np
 
 from analytic.workflow_step import run_step
 from metrics import accuracy, robustness
-from metrics._table import key_columns, load_runs, metric_columns, write_table
+from metrics._table import load_runs, metric_columns, tabulate
 
 COLUMNS = ["experiment", "mesh", "distortion", "level", "method", "base", "value", "left_out",
            "facets", "local_median", "seeds"]
@@ -31,8 +31,7 @@ def ablation_table(rows, bases, out):
     -------
     pandas.DataFrame
     """
-    table = []
-    for row in rows:
+    def values(row):
         reference = load_runs(row["reference"])
         if row.get("truth"):
             experiment = "accuracy"
@@ -42,11 +41,11 @@ def ablation_table(rows, bases, out):
             mapping = np.load(row["mapping"]) if row.get("mapping") else None
             metric = robustness(reference, load_runs(row["distorted"]), mapping)
         local = metric.local[np.isfinite(metric.local)]
-        table.append({"experiment": experiment, **key_columns(row), "base": bases[row["method"]],
-                      **metric_columns(metric),
-                      "local_median": float(np.median(local)) if local.size else np.nan,
-                      "seeds": row.get("seeds", "")})
-    return write_table(table, COLUMNS, out)
+        return {"experiment": experiment, "base": bases[row["method"]], **metric_columns(metric),
+                "local_median": float(np.median(local)) if local.size else np.nan,
+                "seeds": row.get("seeds", "")}
+
+    return tabulate(rows, COLUMNS, out, values)
 
 
 def _main(snakemake):

@@ -4,7 +4,7 @@ import numpy as np
 
 from analytic.workflow_step import run_step
 from metrics import accuracy
-from metrics._table import key_columns, load_runs, metric_columns, write_table
+from metrics._table import load_runs, metric_columns, tabulate
 
 COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets", "mirror_of"]
 
@@ -25,12 +25,13 @@ def accuracy_table(rows, out):
     -------
     pandas.DataFrame
     """
-    table = []
-    for row in rows:
+    def values(row):
         metric = accuracy(load_runs(row["runs"]), np.load(row["truth"]))
-        table.append({**key_columns({**row, "distortion": "none", "level": ""}),
-                      **metric_columns(metric), "mirror_of": row.get("mirror_of") or ""})
-    return write_table(table, COLUMNS, out)
+        return {**metric_columns(metric), "mirror_of": row.get("mirror_of") or ""}
+
+    # the rows do not name a distortion: every one is of an undistorted reference mesh
+    references = ({**row, "distortion": "none", "level": ""} for row in rows)
+    return tabulate(references, COLUMNS, out, values)
 
 
 def _main(snakemake):

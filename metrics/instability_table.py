@@ -2,7 +2,7 @@
 
 from analytic.workflow_step import run_step
 from metrics import instability
-from metrics._table import key_columns, load_runs, metric_columns, write_table
+from metrics._table import load_runs, metric_columns, tabulate
 
 COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets", "q",
            "mirror_of"]
@@ -23,13 +23,12 @@ def instability_table(rows, out):
     -------
     pandas.DataFrame
     """
-    table = []
-    for row in rows:
+    def values(row):
         runs = load_runs(row["runs"])
-        metric = instability(runs)
-        table.append({**key_columns(row), **metric_columns(metric), "q": runs.shape[0],
-                      "mirror_of": row.get("mirror_of") or ""})
-    return write_table(table, COLUMNS, out)
+        return {**metric_columns(instability(runs)), "q": runs.shape[0],
+                "mirror_of": row.get("mirror_of") or ""}
+
+    return tabulate(rows, COLUMNS, out, values)
 
 
 def _main(snakemake):

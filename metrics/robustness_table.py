@@ -4,7 +4,7 @@ import numpy as np
 
 from analytic.workflow_step import run_step
 from metrics import robustness
-from metrics._table import key_columns, load_runs, metric_columns, write_table
+from metrics._table import load_runs, metric_columns, tabulate
 
 COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets",
            "local_median", "local_p90", "local_max", "mapping", "seeds"]
@@ -28,18 +28,17 @@ def robustness_table(rows, out):
     -------
     pandas.DataFrame
     """
-    table = []
-    for row in rows:
+    def values(row):
         mapping = np.load(row["mapping"]) if row.get("mapping") else None
         metric = robustness(load_runs(row["reference"]), load_runs(row["distorted"]), mapping)
         local = metric.local[np.isfinite(metric.local)]
         quantiles = np.quantile(local, [0.5, 0.9, 1.0]) if local.size else [np.nan] * 3
-        table.append({**key_columns(row), **metric_columns(metric),
-                      "local_median": quantiles[0],
-                      "local_p90": quantiles[1], "local_max": quantiles[2],
-                      "mapping": "identity" if mapping is None else "nearest",
-                      "seeds": row.get("seeds", "")})
-    return write_table(table, COLUMNS, out)
+        return {**metric_columns(metric), "local_median": quantiles[0],
+                "local_p90": quantiles[1], "local_max": quantiles[2],
+                "mapping": "identity" if mapping is None else "nearest",
+                "seeds": row.get("seeds", "")}
+
+    return tabulate(rows, COLUMNS, out, values)
 
 
 def _main(snakemake):

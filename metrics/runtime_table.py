@@ -1,12 +1,10 @@
 """Workflow step: seconds per run of every estimate job (not deterministic: timings)."""
 
-import json
-
 import numpy as np
 import pandas as pd
 
 from analytic.workflow_step import run_step
-from metrics._table import key_columns, write_table
+from metrics._table import load_json, tabulate
 
 COLUMNS = ["mesh", "distortion", "level", "method", "facets", "q", "n", "seconds_per_run",
            "job_seconds", "max_rss_mb"]
@@ -28,16 +26,15 @@ def runtime_table(rows, out):
     -------
     pandas.DataFrame
     """
-    table = []
-    for row in rows:
-        with open(row["info"]) as handle:
-            info = json.load(handle)
+    def values(row):
+        info = load_json(row["info"])
         bench = pd.read_csv(row["benchmark"], sep="\t")
-        table.append({**key_columns(row), "facets": info["facets"], "q": info["q"], "n": info["n"],
-                      "seconds_per_run": float(np.mean(info["seconds"])),
-                      "job_seconds": float(bench["s"].iloc[-1]),
-                      "max_rss_mb": float(pd.to_numeric(bench["max_rss"], errors="coerce").iloc[-1])})
-    return write_table(table, COLUMNS, out)
+        return {"facets": info["facets"], "q": info["q"], "n": info["n"],
+                "seconds_per_run": float(np.mean(info["seconds"])),
+                "job_seconds": float(bench["s"].iloc[-1]),
+                "max_rss_mb": float(pd.to_numeric(bench["max_rss"], errors="coerce").iloc[-1])}
+
+    return tabulate(rows, COLUMNS, out, values)
 
 
 def _main(snakemake):

@@ -2,7 +2,7 @@
 
 from analytic.workflow_step import run_step
 from metrics import scale_estimate
-from metrics._table import key_columns, load_runs, write_table
+from metrics._table import load_runs, tabulate
 
 COLUMNS = ["mesh", "distortion", "level", "method", "alpha", "alpha_estimate",
            "relative_error", "left_out"]
@@ -21,15 +21,14 @@ def scaling_table(rows, out):
     -------
     pandas.DataFrame
     """
-    table = []
-    for row in rows:
+    def values(row):
         alpha = float(row["level"])
         metric = scale_estimate(load_runs(row["reference"]), load_runs(row["distorted"]))
-        table.append({**key_columns(row), "alpha": alpha,
-                      "alpha_estimate": metric.global_value,
-                      "relative_error": abs(metric.global_value - alpha) / alpha,
-                      "left_out": metric.left_out})
-    return write_table(table, COLUMNS, out)
+        return {"alpha": alpha, "alpha_estimate": metric.global_value,
+                "relative_error": abs(metric.global_value - alpha) / alpha,
+                "left_out": metric.left_out}
+
+    return tabulate(rows, COLUMNS, out, values)
 
 
 def _main(snakemake):

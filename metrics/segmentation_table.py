@@ -1,11 +1,9 @@
 """Workflow step: how many segments each segmentation has and how well it keeps its parts."""
 
-import json
-
 import numpy as np
 
 from analytic.workflow_step import run_step
-from metrics._table import key_columns, write_table
+from metrics._table import load_json, tabulate
 from segmentation.rand_index import rand_index
 
 COLUMNS = ["mesh", "distortion", "level", "method", "facets", "segments", "clusters",
@@ -18,11 +16,12 @@ def segmentation_table(rows, out):
     ``segment_change`` is ``|s - s_0| / s_0``, the relative change of the number of segments
     ``s`` against the undistorted mesh's ``s_0`` (Figure 18 of the paper). The Rand indices
     (:func:`segmentation.rand_index`, unweighted: every facet pair counts once, as in the
-    Princeton Segmentation Benchmark) are taken on the reference facets: a distorted mesh's segment of reference facet ``f`` is that of
-    ``f`` itself for one-to-one distortions and of its nearest facet (the robustness
-    benchmark's mapping) otherwise. ``rand_index_reference`` compares with the undistorted
-    mesh's segmentation by the same method, ``rand_index_parts`` with the ground-truth
-    parts where the mesh has them (the articulated figure; empty elsewhere).
+    Princeton Segmentation Benchmark) are taken on the reference facets: a distorted mesh's
+    segment of reference facet ``f`` is that of ``f`` itself for one-to-one distortions and of
+    its nearest facet (the robustness benchmark's mapping) otherwise. ``rand_index_reference``
+    compares with the undistorted mesh's segmentation by the same method, ``rand_index_parts``
+    with the ground-truth parts where the mesh has them (the articulated figure; empty
+    elsewhere).
 
     Parameters
     ----------
@@ -36,12 +35,9 @@ def segmentation_table(rows, out):
     -------
     pandas.DataFrame
     """
-    table = []
-    for row in rows:
-        with open(row["info"]) as handle:
-            info = json.load(handle)
-        with open(row["reference_info"]) as handle:
-            reference_segments = json.load(handle)["segments"]
+    def values(row):
+        info = load_json(row["info"])
+        reference_segments = load_json(row["reference_info"])["segments"]
         labels = np.load(row["labels"])
         reference = np.load(row["reference_labels"])
         on_reference = labels[np.load(row["mapping"])] if row.get("mapping") else labels
@@ -49,14 +45,15 @@ def segmentation_table(rows, out):
             raise ValueError(f"{row['labels']} has {len(on_reference)} labels for the "
                              f"{len(reference)} reference facets: recompute the segmentation")
         parts = rand_index(on_reference, np.load(row["parts"])) if row.get("parts") else np.nan
-        table.append({
-            **key_columns(row), "facets": info["facets"], "segments": info["segments"],
-            "clusters": info["clusters"], "reference_segments": reference_segments,
+        return {
+            "facets": info["facets"], "segments": info["segments"], "clusters": info["clusters"],
+            "reference_segments": reference_segments,
             "segment_change": abs(info["segments"] - reference_segments) / reference_segments,
             "rand_index_reference": rand_index(on_reference, reference),
             "rand_index_parts": parts,
-        })
-    return write_table(table, COLUMNS, out)
+        }
+
+    return tabulate(rows, COLUMNS, out, values)
 
 
 def _main(snakemake):
