@@ -182,58 +182,98 @@ def _true(value):
 
 
 def _summary(t):
+    """The summary table: in the cells the paper's numbers and ours with its like-with-like mark.
+
+    The meshes and the notes open from the row's quantity (a ``<details>``, no script), so
+    the table reads at a glance and fits a screen.
+    """
     if "summary" not in t:
         return ""
-    s = t["summary"].copy()
     rows = []
-    for quantity, group in s.groupby("quantity", sort=False):
+    for quantity, group in t["summary"].groupby("quantity", sort=False):
         first = group.iloc[0]
-        ours_on, paper_on = _text(first.get("our_meshes")), _text(first.get("paper_meshes"))
-        cells = [f"<td class='q'>{html.escape(quantity)}</td>",
-                 "<td class='meshes'>" + (f"<b>ours:</b> {html.escape(ours_on)}<br>" if ours_on
-                                          else "")
-                 + (f"<b>paper:</b> {html.escape(paper_on)}" if paper_on else "") + "</td>"]
+        cells, notes = [], {}
         for method in ("sdf", "t"):
             row = group[group["method"] == method]
             if not len(row):
                 cells += ["<td></td>"] * 2
                 continue
-            row = row.iloc[0]
-            paper = html.escape(_text(row["paper"]))
-            unit = "" if row["unit"] in ("mesh units", "segments") else "%"
-            ours = "&ndash;" if pd.isna(row["ours"]) else f"{row['ours']:.3g}{unit}"
-            note = html.escape(_text(row["note"]))
-            known = "comparable" in row.index
-            like = _true(row["comparable"]) if known else None
-            mark = ("" if like is None or pd.isna(row["ours"]) else
-                    "<span class='like'>like with like</span>" if like else
-                    "<span class='unlike'>not comparable</span>")
-            cells.append(f"<td class='paper'>{paper}</td>")
-            cells.append(f"<td class='ours{'' if like or like is None else ' nc'}' "
-                         f"title='{note}'><b>{ours}</b> {mark}"
-                         + (f"<div class='note'>{note}</div>" if note else "") + "</td>")
-        rows.append("<tr>" + "".join(cells) + "</tr>")
+            cells += _number_cells(row.iloc[0])
+            notes[method] = _text(row.iloc[0]["note"])
+        more = [("our meshes", _text(first.get("our_meshes"))),
+                ("paper's meshes", _text(first.get("paper_meshes")))] + _note_lines(notes)
+        rows.append("<tr>" + _quantity_cell(quantity, more) + "".join(cells) + "</tr>")
     runtime = t.get("runtime")
     if runtime is not None and len(runtime):
         med = runtime.groupby("method")["seconds_per_run"].median()
-        rows.append("<tr><td class='q'>time per run (paper: per mesh, 8 cores, 2.93 GHz; "
-                    "ours: median, one core; not in summary.csv, see runtime.csv)</td>"
-                    "<td class='meshes'><b>ours:</b> every estimate job; <b>paper:</b> its "
-                    "database</td>"
-                    f"<td class='paper'>~10 s</td><td class='ours'><b>{med.get('sdf', np.nan):.2f} s</b></td>"
-                    f"<td class='paper'>~30 s</td><td class='ours'><b>{med.get('t', np.nan):.2f} s</b></td></tr>")
-    head = ("<tr><th rowspan=2>quantity (SPEC section 9)</th><th rowspan=2>meshes</th>"
+        more = [("our meshes", "every estimate job"), ("paper's meshes", "its database"),
+                ("ours", "median over the jobs, one core"),
+                ("paper", "per mesh, 8 cores, 2.93 GHz"),
+                ("table", "not in summary.csv, see runtime.csv")]
+        rows.append("<tr>" + _quantity_cell("time per run", more) + "".join(
+            f"<td class='paper'>{paper}</td><td class='ours'><b>{med.get(method, np.nan):.2f} "
+            "s</b></td>" for method, paper in (("sdf", "~10 s"), ("t", "~30 s"))) + "</tr>")
+    head = ("<tr><th rowspan=2>quantity (SPEC section 9)</th>"
             "<th colspan=2>&delta;<sub>SDF</sub></th><th colspan=2>t</th></tr><tr><th>paper</th>"
             "<th>ours</th><th>paper</th><th>ours</th></tr>")
-    intro = ("<p>Each row names the meshes our number comes from and those the paper's came "
-             "from. <span class='like'>like with like</span> marks a number measured on meshes "
-             "of the paper's family (analytic with analytic, our organic meshes with its "
-             "articulated ones, mechanical with its U part); <span class='unlike'>not "
-             "comparable</span> sets numbers from different families side by side and claims "
-             "neither agreement nor disagreement. Distortion rows carry each method's noise "
-             "floor (R between two independent seed sets of the undistorted mesh) in their "
-             "note.</p>")
+    intro = ("<p>Each row gives the paper's number beside ours; click a quantity for the meshes "
+             "our number comes from and those the paper's came from, and for each method's "
+             "note (per-mesh values and the like). <span class='like'>like with like</span> "
+             "marks a number measured on meshes of the paper's family (analytic with analytic, "
+             "our organic meshes with its articulated ones, mechanical with its U part); "
+             "<span class='unlike'>not comparable</span> sets numbers from different families "
+             "side by side and claims neither agreement nor disagreement. Distortion rows carry "
+             "each method's noise floor (R between two independent seed sets of the undistorted "
+             "mesh) in their note.</p>")
     return f"{intro}<table class='summary'>{head}{''.join(rows)}</table>"
+
+
+def _number_cells(row):
+    """The paper's value and ours with its mark, one summary row's two cells for a method."""
+    unit = "" if row["unit"] in ("mesh units", "segments") else "%"
+    ours = "&ndash;" if pd.isna(row["ours"]) else f"{row['ours']:.3g}{unit}"
+    like = _true(row["comparable"]) if "comparable" in row.index else None
+    mark = ("" if like is None or pd.isna(row["ours"]) else
+            " <span class='like'>like with like</span>" if like else
+            " <span class='unlike'>not comparable</span>")
+    return [f"<td class='paper'>{html.escape(_text(row['paper']))}</td>",
+            f"<td class='ours{'' if like or like is None else ' nc'}'><b>{ours}</b>{mark}</td>"]
+
+
+def _note_lines(notes):
+    """A row's notes as lines: what the two methods' notes share, once, then each one's own.
+
+    ``summary.csv`` joins a note's parts with "; ", and the verdict, the seeds or "not
+    measured" are often the same for both methods: saying them once halves the text.
+
+    Parameters
+    ----------
+    notes : dict
+        Method (``sdf``, ``t``) -> its note in ``summary.csv``.
+
+    Returns
+    -------
+    list of (str, str)
+        (label as HTML, plain text) pairs; a method left with nothing of its own has none.
+    """
+    parts = {method: note.split("; ") if note else [] for method, note in notes.items()}
+    shared = ([part for part in parts["sdf"] if part in parts["t"]] if len(parts) == 2
+              else [])
+    lines = [(" and ".join(_LABEL[m] for m in parts), "; ".join(shared))]
+    lines += [(_LABEL[m], "; ".join(p for p in own if p not in shared))
+              for m, own in parts.items()]
+    return [(label, text) for label, text in lines if text]
+
+
+def _quantity_cell(quantity, more):
+    """The quantity's cell, opening on the lines of ``more`` ((label as HTML, plain text)
+    pairs; empty texts left out); with none, the bare quantity."""
+    lines = "".join(f"<div><b>{label}:</b> {html.escape(text)}</div>" for label, text in more
+                    if text)
+    if not lines:
+        return f"<td class='q'>{html.escape(quantity)}</td>"
+    return (f"<td class='q'><details><summary>{html.escape(quantity)}</summary>{lines}"
+            "</details></td>")
 
 
 def _families(t):
@@ -706,9 +746,10 @@ h1{font-size:1.7em;margin-bottom:.2em}h2{margin-top:1.8em;border-bottom:1px soli
 .lead{font-size:1.05em;color:#444}nav{margin:1em 0;font-size:.92em}
 img{max-width:100%;border:1px solid #eee}.caption{color:#333;max-width:1100px}
 table{border-collapse:collapse;font-size:.9em}td,th{border:1px solid #ddd;padding:4px 8px;vertical-align:top}
-th{background:#f3f3f3}.summary td.q{max-width:330px}.summary td.paper{color:#555;max-width:170px}
-.summary td.ours{max-width:230px}.note{font-size:.78em;color:#666;font-weight:normal}
-.small{font-size:.82em}.summary td.meshes{max-width:260px;font-size:.8em;color:#444}
+th{background:#f3f3f3}.summary td.q{width:460px}.summary td.paper{color:#555;max-width:190px}
+.summary td.ours{white-space:nowrap}.summary summary{cursor:pointer}
+.summary details div{font-size:.8em;color:#444;margin-top:.25em}
+.note{font-size:.78em;color:#666;font-weight:normal}.small{font-size:.82em}
 .like{font-size:.72em;color:#1a7f37;white-space:nowrap}.unlike{font-size:.72em;color:#a15c00;white-space:nowrap}
 td.nc b{color:#777}.v-holds{color:#1a7f37}.v-does-not-hold{color:#b42318}.v-mixed{color:#a15c00}pre{background:#f7f7f7;padding:1em;font-size:.8em;overflow-x:auto}
 ul.facts{color:#333}code{background:#f3f3f3;padding:0 3px}

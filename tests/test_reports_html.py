@@ -1,6 +1,7 @@
 """The HTML report is one self-contained page: figures embedded, numbers from the tables."""
 
 import datetime
+import html
 import re
 
 import matplotlib
@@ -99,11 +100,64 @@ def test_the_claims_say_which_families_are_the_papers_and_where_the_floor_hides_
     assert claims[("noise", "analytic")]["floor_note"] == "both move beyond their own floors"
 
 
-def test_the_report_shows_the_claims_and_compares_captions_within_a_family_only(tmp_path):
+def _with_summary(tmp_path):
+    """The synthetic table set's paths, ``summary`` (its summary.csv) among them."""
     p = write_tables(tmp_path / "tables")
-    summary = tmp_path / "tables" / "summary.csv"
+    p["summary"] = tmp_path / "tables" / "summary.csv"
     summary_table(p["accuracy"], p["instability"], p["robustness"], p["scaling"], p["typical"],
-                  GRID, "quad_remeshing", summary, meshes=p["meshes"])
+                  GRID, "quad_remeshing", p["summary"], meshes=p["meshes"])
+    return p
+
+
+def _summary_rows(page):
+    """Quantity -> (its details' HTML, the four number cells' HTML) of the summary table."""
+    table = page[page.index("<table class='summary'>"):]
+    rows = {}
+    for row in re.findall(r"<tr>(.*?)</tr>", table[:table.index("</table>")]):
+        if "<th" in row:
+            continue
+        quantity, *numbers = re.findall(r"<td(?: class='[^']*')?>(.*?)</td>", row)
+        opened = re.fullmatch(r"<details><summary>(.*?)</summary>(.*)</details>", quantity)
+        assert opened, quantity  # every row opens on its meshes and notes
+        rows[html.unescape(opened[1])] = opened[2], numbers
+    return rows
+
+
+def test_the_summary_cells_hold_the_numbers_and_marks_and_each_row_opens_on_the_rest(tmp_path):
+    p = _with_summary(tmp_path)
+    out = tmp_path / "report.html"
+    report_html({}, {"summary": p["summary"]}, {"q": 4}, {}, out)
+    rows = _summary_rows(out.read_text())
+    details, (sdf_paper, sdf, t_paper, t) = rows["noise s <= 0.1%: mean global error (organic)"]
+    assert (sdf_paper, t_paper) == ("", "~0.5%")
+    assert sdf == "<b>4%</b> <span class='unlike'>not comparable</span>"
+    assert t == "<b>0.4%</b> <span class='like'>like with like</span>"
+    assert "<b>our meshes:</b> fish, armadillo</div>" in details
+    assert ("<b>paper's meshes:</b> Table 2 articulated meshes: Elephant, Fish, Giraffe, "
+            "Armadillo</div>") in details
+    assert ("<b>&delta;<sub>SDF</sub>:</b> not comparable: the paper gives no delta_SDF figure "
+            "for its articulated meshes; fish 2%, armadillo 6%; own floor 3% (same meshes, two "
+            "independent seed sets): 1.33x the floor</div>") in details
+    assert "<b>t:</b> comparable: our organic meshes beside the paper&#x27;s" in details
+    # what both notes say is said once, on its own line
+    assert ("<b>&delta;<sub>SDF</sub> and t:</b> distorted runs&#x27; seeds: independent</div>"
+            in details)
+    analytic, _ = rows["noise s <= 0.1%: mean global error (analytic)"]
+    assert analytic.count("no agreement or disagreement is claimed") == 1
+    number = (r"<b>(&ndash;|[-+.e\d]+%?)</b>"
+              r"( <span class='(like|unlike)'>(like with like|not comparable)</span>)?")
+    summary = pd.read_csv(p["summary"])
+    for r in summary.to_dict("records"):
+        details, numbers = rows[r["quantity"]]
+        ours = numbers[1 if r["method"] == "sdf" else 3]
+        assert re.fullmatch(number, ours), ours  # the number and its mark, nothing else
+        for fact in (r["our_meshes"], r["paper_meshes"], *r["note"].split("; ")):
+            if isinstance(fact, str):
+                assert html.escape(fact) in details, (r["quantity"], fact)  # nothing lost
+
+
+def test_the_report_shows_the_claims_and_compares_captions_within_a_family_only(tmp_path):
+    p = _with_summary(tmp_path)
     figure, ax = plt.subplots()
     ax.plot([0, 1], [0, 1])
     figure.savefig(tmp_path / "blank.png")
@@ -111,8 +165,7 @@ def test_the_report_shows_the_claims_and_compares_captions_within_a_family_only(
     figures = {name: tmp_path / "blank.png" for name in (
         "fig09_instability", "fig11_pose", "fig12_noise", "fig13_smoothing", "fig16_remeshing")}
     tables = {name: p[name] for name in ("meshes", "accuracy", "instability", "robustness",
-                                         "scaling")}
-    tables["summary"] = summary
+                                         "scaling", "summary")}
     out = tmp_path / "report.html"
     report_html(figures, tables, {"q": 4}, {"sphere": "sphere", "torus": "torus",
                                             "remeshing": "quad_remeshing"}, out)
@@ -137,4 +190,4 @@ def test_the_report_shows_the_claims_and_compares_captions_within_a_family_only(
     assert "on organic meshes (fish; like the paper's organic meshes): global error 0.23%" in remesh
     assert "not the same meshes" in remesh  # scaling: ours are not the paper's database
     assert "which are not the paper's database" in page
-    assert np.isfinite(pd.read_csv(summary)["ours"]).any()
+    assert np.isfinite(pd.read_csv(p["summary"])["ours"]).any()
