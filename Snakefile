@@ -4,9 +4,10 @@
 #   snakemake --cores 2 --configfile config/smoke.yaml    # the whole DAG in miniature
 #   snakemake --cores 2 --configfile config/real.yaml     # + the real meshes of ../shared/meshes
 #
-# Data flow: shapes -> distorted meshes -> seeded runs -> segmentations -> metrics tables ->
-# figures -> report, with each stage's rules beside its code (analytic/, distortions/,
-# thickness/, segmentation/, metrics/, reports/). Outputs go to results/ (git-ignored).
+# Data flow: shapes and mesh files -> distorted meshes -> seeded runs -> segmentations ->
+# metrics tables -> figures -> report, with each stage's rules beside its code (analytic/,
+# meshes/, distortions/, thickness/, segmentation/, metrics/, reports/; pipeline/ holds the
+# plumbing they share). Outputs go to results/ (git-ignored).
 
 import datetime
 import os
@@ -23,7 +24,7 @@ for _variable in ("OMP_NUM_THREADS", "OPENBLAS_NUM_THREADS", "MKL_NUM_THREADS"):
 ROOT = Path(workflow.basedir)
 configfile: str(ROOT / "config" / "config.yaml")
 
-from analytic.workflow_config import alternatives, config_error, method_catalog
+from pipeline.workflow_config import alternatives, config_error, method_catalog
 
 # Fill in the defaults; stop before any job with one line naming the first wrong key or value
 # (Snakemake's own message is a page of schema).
@@ -32,10 +33,10 @@ try:
 except WorkflowError:
     sys.exit(config_error(config, ROOT / "config" / "schema.yaml") or "config error: see config/schema.yaml")
 
-from analytic import expand_collection_names, mesh_collections
+from meshes import expand_collection_names, mesh_collections
 from analytic.mesh_catalog import grid_mirror_is_exact, mesh_catalog
-from analytic.software_environment import environment_mismatch, lock_sha256, write_environment
-from analytic.source_hash import source_hash
+from pipeline.software_environment import environment_mismatch, lock_sha256, write_environment
+from pipeline.source_hash import source_hash
 from distortions import names as _distortion_names
 from distortions.plan import POSE_SET, ablation_plan, plan
 
@@ -76,8 +77,11 @@ if (_GRID.get("mirror", True) and _GRID.get("lambda") and _GRID.get("mu")
 METHODS = list(config["methods"])
 ABLATION_VARIANTS = list(config["ablation"]["variants"])
 ESTIMATED = list(dict.fromkeys(METHODS + ABLATION_VARIANTS))
+# A stage's jobs rerun when its code changes; the reference meshes also read and check files
+# with meshes/, so its code counts for them too.
 CODE = {stage: source_hash(ROOT / stage) for stage in
-        ("analytic", "distortions", "thickness", "segmentation", "metrics", "reports")}
+        ("meshes", "distortions", "thickness", "segmentation", "metrics", "reports")}
+CODE["analytic"] = source_hash(ROOT / "meshes", ROOT / "analytic")
 
 
 wildcard_constraints:
@@ -103,6 +107,7 @@ onstart:
 
 
 include: "analytic/rules.smk"
+include: "meshes/rules.smk"
 include: "distortions/rules.smk"
 include: "thickness/rules.smk"
 include: "segmentation/rules.smk"

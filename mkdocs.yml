@@ -83,6 +83,8 @@ nav:
   - Reproducibility and invalidation: reproducibility.md
   - Code layout: layout.md
   - API reference:
+      - pipeline: api/pipeline.md
+      - meshes: api/meshes.md
       - analytic: api/analytic.md
       - distortions: api/distortions.md
       - thickness: api/thickness.md

@@ -4,8 +4,9 @@ import math
 
 import numpy as np
 
+from meshes.check_mesh import check_mesh, is_closed, signed_volume
+
 from .articulated_skeleton import _arrays, _axis_points, _surface_distances
-from .check_mesh import check_mesh, is_closed, signed_volume
 
 _OVERSAMPLING = 2  # the booleans' spheres have twice as many segments around as the target
 _LEVEL_RATIO = 1.4  # largest ratio between the target edge lengths of two bands

@@ -17,19 +17,9 @@ def mesh_spec(wildcards):
 #: Analytic meshes with ground-truth parts (per-facet labels, for the segmentation metrics).
 WITH_PARTS = [m for m in ANALYTIC if MESHES[m]["shape"] == "articulated_figure"]
 
-# Remote mesh files: results/downloads/SHA256.EXT -> the URL it comes from.
-DOWNLOADS = {s["file"]: s for m in FROM_FILES for s in MESHES[m].get("sources", [])
-             if s["download"]}
-
-
 def mesh_downloads(wildcards):
     """The downloaded files a reference or pose mesh reads (none for local files)."""
     return [s["file"] for s in MESHES[wildcards.mesh].get("sources", []) if s["download"]]
-
-
-def download_url(wildcards):
-    """Where results/downloads/SHA256.EXT comes from."""
-    return DOWNLOADS[f"results/downloads/{wildcards.sha256}{wildcards.ext}"]["url"]
 
 
 # What a job on one mesh asks a cluster for (config "resources"; a local run ignores it). A

@@ -5,9 +5,10 @@ from pathlib import Path
 
 import numpy as np
 
+from meshes.mesh_file_facts import mesh_file_facts
+from meshes.mesh_source import mesh_source
+
 from .facet_truth import THICKNESS
-from .mesh_file_facts import mesh_file_facts
-from .mesh_source import mesh_source
 from .shape import SHAPES
 from .shape_facets import shape_facets
 
@@ -24,7 +25,7 @@ def mesh_catalog(config, root, collections=None, cache_file=None):
       :func:`_mirror_pairs` for which of the two is computed;
     * ``meshes:`` name -> file; ``pose_sets:`` name -> files with identical faces (the
       first is the reference, the others are its poses); each file a path or a URL with
-      its sha256 (:func:`analytic.mesh_source`);
+      its sha256 (:func:`meshes.mesh_source`);
     * ``collections:`` the meshes of each folder or glob that passed the checks.
 
     Parameters
@@ -33,9 +34,9 @@ def mesh_catalog(config, root, collections=None, cache_file=None):
     root : str or Path
         Relative file paths in the config are relative to this folder (the repository).
     collections : dict, optional
-        The accepted meshes of ``collections:`` (:func:`analytic.mesh_collections`).
+        The accepted meshes of ``collections:`` (:func:`meshes.mesh_collections`).
     cache_file : str or Path, optional
-        Where :func:`analytic.mesh_file_facts` keeps what it read of the mesh files;
+        Where :func:`meshes.mesh_file_facts` keeps what it read of the mesh files;
         :func:`analytic.shape_facets` keeps the analytic meshes' facet counts beside it.
 
     Returns
@@ -48,7 +49,7 @@ def mesh_catalog(config, root, collections=None, cache_file=None):
         the name of its computed twin: the cell has no mesh file and no runs of its own,
         its table rows carry the twin's values); file: ``file`` (and ``collection`` for a
         collection's mesh); pose_set: ``files``; file and pose_set: ``sources`` (each
-        file's :func:`analytic.mesh_source`), ``digest`` (the content hash a job's params
+        file's :func:`meshes.mesh_source`), ``digest`` (the content hash a job's params
         carry, so the job reruns when the file changes);
         every entry: ``family`` ("analytic", or the ``mesh_families`` entry naming a real
         mesh, else "real").

@@ -2,9 +2,10 @@
 
 import pandas as pd
 
-from analytic import atomic_output, bounding_box_diagonal
-from analytic.read_ply import read_ply
-from analytic.workflow_step import run_step
+from meshes import bounding_box_diagonal
+from meshes.read_ply import read_ply
+from pipeline import atomic_output
+from pipeline.workflow_step import run_step
 
 COLUMNS = ["mesh", "kind", "family", "collection", "shape", "a", "b", "c", "radius", "R", "r", "lambda", "mu",
            "mirror_of", "source", "facets", "vertices", "diagonal"]

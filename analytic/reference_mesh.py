@@ -2,11 +2,13 @@
 
 import numpy as np
 
-from analytic import atomic_output, facet_truth, load_benchmark_mesh, load_mesh, make_shape
-from analytic.download_mesh import check_sha256
-from analytic.weld_vertices import WELD_TOLERANCE
-from analytic.workflow_step import run_step
-from analytic.write_ply import write_ply
+from analytic import facet_truth, make_shape
+from meshes import load_benchmark_mesh, load_mesh
+from meshes.download_mesh import check_sha256
+from meshes.weld_vertices import WELD_TOLERANCE
+from meshes.write_ply import write_ply
+from pipeline import atomic_output
+from pipeline.workflow_step import run_step
 
 
 def reference_mesh(spec, mesh_out, truth_out=None):
@@ -17,8 +19,8 @@ def reference_mesh(spec, mesh_out, truth_out=None):
     spec : dict
         An entry of :func:`analytic.mesh_catalog.mesh_catalog`: an analytic shape (built
         with its ``params`` and ``resolution``), a ``file`` (read with
-        :func:`analytic.load_benchmark_mesh`: vertex copies welded, a triangle soup refused)
-        or a ``pose_set`` (its first file, read with :func:`analytic.load_mesh`, unwelded
+        :func:`meshes.load_benchmark_mesh`: vertex copies welded, a triangle soup refused)
+        or a ``pose_set`` (its first file, read with :func:`meshes.load_mesh`, unwelded
         so that its poses keep the same vertices); written in face order. A file given with
         a sha256 is checked against it first.
     mesh_out : str or Path

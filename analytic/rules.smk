@@ -42,25 +42,6 @@ rule file_mesh:
         "reference_mesh.py"
 
 
-# A public mesh file, once (the output is kept until the config's sha256 changes). It runs on
-# the machine that runs Snakemake: cluster nodes often have no internet access.
-rule download_mesh:
-    output:
-        "results/downloads/{sha256}{ext}",
-    wildcard_constraints:
-        sha256=r"[0-9a-f]{64}",
-        ext=r"\.[A-Za-z0-9]+",
-    params:
-        url=download_url,
-        sha256="{sha256}",
-    log:
-        "results/logs/downloads/{sha256}{ext}.log",
-    retries: 2
-    localrule: True
-    script:
-        "download_mesh.py"
-
-
 rule mesh_table:
     input:
         meshes=expand("results/meshes/{mesh}/reference.ply", mesh=COMPUTED),

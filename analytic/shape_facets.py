@@ -3,9 +3,10 @@
 import json
 from pathlib import Path
 
-from .atomic_output import atomic_output
+from pipeline.atomic_output import atomic_output
+from pipeline.source_hash import source_hash
+
 from .shape import make_shape
-from .source_hash import source_hash
 
 
 def shape_facets(shape, params, resolution, cache_file=None):

@@ -1,7 +1,9 @@
 """Distortions of a triangle mesh, for the robustness benchmarks of Section 5.3.
 
-Second stage of the data flow (analytic -> distortions -> thickness -> metrics -> reports);
-it imports from no other package of the project but :mod:`analytic`.
+A stage of the data flow
+(pipeline -> meshes -> analytic -> distortions -> thickness -> segmentation -> metrics -> reports);
+it imports only from ``pipeline``, ``meshes`` and
+``analytic``.
 
 Every distortion is a module of this package with one function
 ``apply(V, F, level, rng) -> (V2, F2)`` that validates ``level``, plus ``ONE_TO_ONE``
@@ -18,7 +20,7 @@ import importlib
 
 import numpy as np
 
-from analytic import check_mesh
+from meshes import check_mesh
 
 _NAMES = (
     "noise",
@@ -124,7 +126,7 @@ def apply(name, V, F, level, seed=0):
         One of :func:`names`.
     V : (n, 3) array_like of float
     F : (m, 3) array_like of int
-        Checked (and reoriented if closed and inside-out) by :func:`analytic.check_mesh`.
+        Checked (and reoriented if closed and inside-out) by :func:`meshes.check_mesh`.
     level : float
         Meaning and valid range per distortion: :func:`level_label`.
     seed : int
@@ -140,7 +142,7 @@ def apply(name, V, F, level, seed=0):
     ------
     ValueError
         Unknown name (the message lists the valid ones), a level out of its range, or a
-        mesh that :func:`analytic.check_mesh` refuses (:class:`analytic.MeshError`).
+        mesh that :func:`meshes.check_mesh` refuses (:class:`meshes.MeshError`).
     """
     module = _module(name)
     V, F = check_mesh(V, F)

@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 import trimesh
 
-from analytic import atomic_output, load_mesh
+from meshes import load_mesh
+from pipeline import atomic_output
 
 from . import apply, names
 

@@ -12,7 +12,7 @@ def pose_file(wildcards):
 
 
 def pose_source(wildcards):
-    """How pose number ``level`` of a pose set arrives (:func:`analytic.mesh_source`)."""
+    """How pose number ``level`` of a pose set arrives (:func:`meshes.mesh_source`)."""
     return MESHES[wildcards.mesh]["sources"][int(wildcards.level)]
 
 

@@ -2,12 +2,12 @@
 
 import numpy as np
 
-from analytic import load_mesh
-from analytic.download_mesh import check_sha256
-from analytic.read_ply import read_ply
-from analytic.workflow_step import run_step
-from analytic.write_ply import write_ply
 from distortions import apply, one_to_one
+from meshes import load_mesh
+from meshes.download_mesh import check_sha256
+from meshes.read_ply import read_ply
+from meshes.write_ply import write_ply
+from pipeline.workflow_step import run_step
 
 
 def distorted_mesh(reference, output, name, level, *, seed=0, pose_file=None, pose_sha256=None):

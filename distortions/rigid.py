@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from analytic import bounding_box_diagonal
+from meshes import bounding_box_diagonal
 
 from ._level import finite
 

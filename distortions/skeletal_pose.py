@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from analytic import bounding_box_diagonal
 from analytic.articulated_figure_pose import articulated_figure_pose
 from analytic.articulated_figure_thickness import articulated_figure_thickness
+from meshes import bounding_box_diagonal
 
 from ._level import finite, out_of_range
 

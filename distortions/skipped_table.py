@@ -2,8 +2,8 @@
 
 import pandas as pd
 
-from analytic import atomic_output
-from analytic.workflow_step import run_step
+from pipeline import atomic_output
+from pipeline.workflow_step import run_step
 
 COLUMNS = ["mesh", "distortion", "level", "facets", "reason"]
 
@@ -14,7 +14,7 @@ def skipped_table(skipped, out):
     Parameters
     ----------
     skipped : list of dict
-        From :func:`analytic.mesh_collections` (a collection's file left out: ``distortion``
+        From :func:`meshes.mesh_collections` (a collection's file left out: ``distortion``
         and ``level`` empty) and :func:`distortions.plan.plan`.
     out : str or Path
     """

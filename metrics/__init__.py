@@ -1,6 +1,8 @@
 """Performance metrics of Section 5.1.2: instability, accuracy, robustness, scale, histograms.
 
-Fourth stage of the data flow (analytic -> distortions -> thickness -> metrics -> reports).
+A stage of the data flow
+(pipeline -> meshes -> analytic -> distortions -> thickness -> segmentation -> metrics -> reports);
+it imports from the packages before it.
 Per-facet metrics return a :class:`Metric`, which unpacks as ``(local, global_value)`` and
 carries ``.left_out``, the number of facets left out of the mean (NaN input or zero
 divisor), so that no facet is dropped silently.

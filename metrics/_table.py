@@ -5,7 +5,7 @@ import json
 import numpy as np
 import pandas as pd
 
-from analytic import atomic_output
+from pipeline import atomic_output
 
 #: Enough digits to tell any two different runs apart, few enough to stay readable.
 FLOAT_FORMAT = "%.10g"

@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from analytic.workflow_step import run_step
 from metrics import accuracy, robustness
 from metrics._table import load_runs, metric_columns, tabulate
+from pipeline.workflow_step import run_step
 
 COLUMNS = ["experiment", "mesh", "distortion", "level", "method", "base", "value", "left_out",
            "facets", "local_median", "seeds"]

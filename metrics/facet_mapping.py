@@ -2,10 +2,10 @@
 
 import numpy as np
 
-from analytic import atomic_output
-from analytic.read_ply import read_ply
-from analytic.workflow_step import run_step
+from meshes.read_ply import read_ply
 from metrics import nearest_facets
+from pipeline import atomic_output
+from pipeline.workflow_step import run_step
 
 
 def facet_mapping(reference, distorted, out):

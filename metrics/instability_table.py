@@ -1,8 +1,8 @@
 """Workflow step: the global instability of every set of runs (Eq. 4, 5)."""
 
-from analytic.workflow_step import run_step
 from metrics import instability
 from metrics._table import load_runs, metric_columns, tabulate
+from pipeline.workflow_step import run_step
 
 COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets", "q",
            "mirror_of"]

@@ -3,7 +3,7 @@
 import igl
 import numpy as np
 
-from analytic import check_mesh
+from meshes import check_mesh
 
 
 def nearest_facets(V, F, V2, F2):
@@ -35,7 +35,7 @@ def nearest_facets(V, F, V2, F2):
 
     Raises
     ------
-    analytic.MeshError
+    meshes.MeshError
         Either mesh is malformed (a ValueError).
     """
     # Orientation is irrelevant to a distance, so do not let check_mesh flip or warn.

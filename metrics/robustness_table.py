@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from analytic.workflow_step import run_step
 from metrics import robustness
 from metrics._table import load_runs, metric_columns, tabulate
+from pipeline.workflow_step import run_step
 
 COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets",
            "local_median", "local_p90", "local_max", "mapping", "seeds"]

@@ -3,8 +3,8 @@
 import numpy as np
 import pandas as pd
 
-from analytic.workflow_step import run_step
 from metrics._table import load_json, tabulate
+from pipeline.workflow_step import run_step
 
 COLUMNS = ["mesh", "distortion", "level", "method", "facets", "q", "n", "seconds_per_run",
            "job_seconds", "max_rss_mb"]

@@ -1,8 +1,8 @@
 """Workflow step: the scale estimate alpha~ of every scaled mesh (Section 5.3.1)."""
 
-from analytic.workflow_step import run_step
 from metrics import scale_estimate
 from metrics._table import load_runs, tabulate
+from pipeline.workflow_step import run_step
 
 COLUMNS = ["mesh", "distortion", "level", "method", "alpha", "alpha_estimate",
            "relative_error", "left_out"]

@@ -2,8 +2,8 @@
 
 import numpy as np
 
-from analytic.workflow_step import run_step
 from metrics._table import load_json, tabulate
+from pipeline.workflow_step import run_step
 from segmentation.rand_index import rand_index
 
 COLUMNS = ["mesh", "distortion", "level", "method", "facets", "segments", "clusters",

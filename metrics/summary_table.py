@@ -21,7 +21,6 @@ own noise. Only the methods ``sdf`` and ``t`` enter the rows: named variants
 import numpy as np
 import pandas as pd
 
-from analytic.workflow_step import run_step
 from distortions import pose_distortions
 from metrics._table import load_runs, write_table
 from metrics.paper_reference import (
@@ -36,6 +35,7 @@ from metrics.paper_reference import (
     paper_meshes,
     paper_source,
 )
+from pipeline.workflow_step import run_step
 
 COLUMNS = ["quantity", "method", "paper", "ours", "unit", "family", "our_meshes",
            "paper_meshes", "comparable", "note"]

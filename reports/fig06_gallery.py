@@ -5,7 +5,7 @@ import math
 import matplotlib.pyplot as plt
 from matplotlib.colors import Normalize
 
-from analytic.read_ply import read_ply
+from meshes.read_ply import read_ply
 from reports._data import facet_means
 from reports.render import draw_mesh
 from reports.style import THICKNESS_CMAP, THICKNESS_UNIT, figure_step, save_figure

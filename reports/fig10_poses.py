@@ -4,7 +4,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import Normalize
 
-from analytic.read_ply import read_ply
+from meshes.read_ply import read_ply
 from metrics import robustness
 from reports._data import facet_means
 from reports.render import draw_mesh

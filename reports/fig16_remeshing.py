@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 from matplotlib.colors import Normalize
 
-from analytic.read_ply import read_ply
+from meshes.read_ply import read_ply
 from reports._data import floor_by_mesh, local_error, positive
 from reports.render import draw_mesh
 from reports.style import (

@@ -6,7 +6,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 from matplotlib.colors import Normalize
 
-from analytic.read_ply import read_ply
+from meshes.read_ply import read_ply
 from reports.render import draw_mesh
 from reports.style import METHOD_LABEL, figure_step, save_figure
 from segmentation.write_segment_ply import write_segment_ply

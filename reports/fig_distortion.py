@@ -7,7 +7,7 @@ from matplotlib import colormaps
 from matplotlib.colors import LogNorm
 
 import distortions
-from analytic.read_ply import read_ply
+from meshes.read_ply import read_ply
 from reports._data import floor_by_mesh, local_error, positive
 from reports.render import draw_mesh
 from reports.style import (

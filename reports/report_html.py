@@ -10,14 +10,6 @@ import numpy as np
 import pandas as pd
 import yaml
 
-from analytic import atomic_output
-from analytic.software_environment import (
-    LOCK,
-    LOG_PREFIX,
-    environment_mismatch,
-    software_environment,
-)
-from analytic.workflow_step import run_step
 from distortions import pose_distortions
 from metrics.paper_reference import (
     Families,
@@ -29,6 +21,14 @@ from metrics.paper_reference import (
     paper_meshes,
     paper_source,
 )
+from pipeline import atomic_output
+from pipeline.software_environment import (
+    LOCK,
+    LOG_PREFIX,
+    environment_mismatch,
+    software_environment,
+)
+from pipeline.workflow_step import run_step
 from reports.ablation_findings import ablation_findings
 
 PACKAGES = ("numpy", "scipy", "trimesh", "embreex", "libigl", "pymeshlab", "manifold3d",

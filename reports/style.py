@@ -6,8 +6,8 @@ matplotlib.use("Agg")
 
 import matplotlib.pyplot as plt
 
-from analytic import atomic_output
-from analytic.workflow_step import run_step
+from pipeline import atomic_output
+from pipeline.workflow_step import run_step
 
 #: One colour per method, the same in every figure of the project; variants are added by
 #: :func:`use_variants` in config order.
@@ -64,7 +64,7 @@ def linestyle(method):
 
 
 def figure_step(snakemake, main):
-    """:func:`analytic.workflow_step.run_step` for a figure: the config's variants styled first."""
+    """:func:`pipeline.workflow_step.run_step` for a figure: the config's variants styled first."""
     use_variants(snakemake.config.get("variants") or {})
     run_step(snakemake, main)
 

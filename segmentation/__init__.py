@@ -5,10 +5,10 @@ a Gaussian mixture of the log-normalised values, then an alpha-expansion graph c
 dihedral-angle smoothness term, then connected components. The Rand index compares two
 segmentations of one mesh.
 
-Fourth stage of the data flow (analytic -> distortions -> thickness -> segmentation ->
-metrics -> reports); it imports only from ``analytic``, ``distortions`` and ``thickness``
-(``analytic`` for checking, reading and writing meshes; ``thickness`` in ``python -m
-segmentation`` for the estimators).
+A stage of the data flow
+(pipeline -> meshes -> analytic -> distortions -> thickness -> segmentation -> metrics -> reports);
+it imports only from ``pipeline``, ``meshes`` (checking,
+reading and writing meshes) and, in ``python -m segmentation``, ``thickness`` (the estimators).
 """
 
 from .alpha_expansion import alpha_expansion

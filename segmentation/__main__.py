@@ -7,7 +7,8 @@ from pathlib import Path
 
 import numpy as np
 
-from analytic import MeshError, atomic_output, load_mesh
+from meshes import MeshError, load_mesh
+from pipeline import atomic_output
 
 from .segment_by_thickness import segment_by_thickness
 from .write_segment_ply import write_segment_ply

@@ -4,7 +4,7 @@ import numbers
 
 import numpy as np
 
-from analytic import check_mesh
+from meshes import check_mesh
 
 from .alpha_expansion import alpha_expansion
 from .connected_segments import connected_segments
@@ -51,7 +51,7 @@ def segment_by_thickness(V, F, values, *, clusters=5, smoothing_lambda=0.26, see
     V : (nv, 3) float
     F : (nf, 3) int
         Outward oriented (a closed inside-out mesh is reoriented with a warning, as
-        :func:`analytic.check_mesh` does), since convex and concave edges differ.
+        :func:`meshes.check_mesh` does), since convex and concave edges differ.
     values : (nf,) float
         Thickness per facet, e.g. the mean of an estimator's runs; NaN for facets without a
         value. Any unit: only the values' order and ratios of differences matter.

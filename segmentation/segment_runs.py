@@ -6,9 +6,9 @@ import warnings
 
 import numpy as np
 
-from analytic import atomic_output
-from analytic.read_ply import read_ply
-from analytic.workflow_step import run_step
+from meshes.read_ply import read_ply
+from pipeline import atomic_output
+from pipeline.workflow_step import run_step
 from segmentation.segment_by_thickness import segment_by_thickness
 
 

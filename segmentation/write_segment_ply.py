@@ -4,7 +4,7 @@ import colorsys
 
 import numpy as np
 
-from analytic import atomic_output
+from pipeline import atomic_output
 
 #: The golden ratio's fraction: consecutive hues as far apart as possible, for any count.
 _HUE_STEP = 0.6180339887498949

@@ -8,9 +8,10 @@ import pymeshlab
 import pytest
 
 import analytic
+import meshes
 from analytic.articulated_skeleton import SKELETON
 from analytic.mesh_catalog import mesh_catalog
-from analytic.workflow_config import config_error
+from pipeline.workflow_config import config_error
 
 REPO = Path(__file__).resolve().parents[1]
 COARSE = {"n_torso": 36, "n_tail": 8, "iterations": 5}  # as config/smoke.yaml's figure
@@ -65,11 +66,11 @@ def _single_fan_everywhere(F):
 def test_the_figure_is_one_closed_manifold_outward_surface(figure):
     V, F = figure
     assert V.dtype == np.float64 and F.dtype == np.int64 and V.shape[1] == F.shape[1] == 3
-    assert analytic.is_closed(F)
+    assert meshes.is_closed(F)
     assert len(np.unique(F)) == len(V)  # no unused vertex
     assert len(V) - len(_edges(F)) + len(F) == 2  # Euler characteristic of a sphere
     assert _single_fan_everywhere(F)
-    assert analytic.signed_volume(V, F) > 0
+    assert meshes.signed_volume(V, F) > 0
     # every facet faces away from the axis of the capsule it belongs to
     centroids = V[F].mean(axis=1)
     part = analytic.articulated_figure_parts(centroids)
@@ -91,7 +92,7 @@ def test_the_figure_is_the_union_of_the_capsules(figure):
                                                         sphere.translate(c.b)]))
     union = manifold3d.Manifold.batch_boolean(capsules, manifold3d.OpType.Add)
     # an inscribed polyhedron of edges h ~ 0.03 on radii >= 0.04 loses about 0.2% of volume
-    assert analytic.signed_volume(V, F) == pytest.approx(union.volume(), rel=5e-3)
+    assert meshes.signed_volume(V, F) == pytest.approx(union.volume(), rel=5e-3)
     # every vertex lies on the exact union's surface: on one capsule, inside none
     a, b = np.array([c.a for c in SKELETON]), np.array([c.b for c in SKELETON])
     radius = np.array([c.radius for c in SKELETON])
@@ -133,9 +134,9 @@ def test_the_figure_is_reproducible_bit_for_bit(figure):
     V, F = figure
     # pymeshlab keeps some filter parameters from one call to the next in a process: a call
     # with other settings in between must change nothing
-    meshes = pymeshlab.MeshSet()
-    meshes.add_mesh(pymeshlab.Mesh(vertex_matrix=V, face_matrix=F))
-    meshes.meshing_isotropic_explicit_remeshing(iterations=1, checksurfdist=True,
+    mesh_set = pymeshlab.MeshSet()
+    mesh_set.add_mesh(pymeshlab.Mesh(vertex_matrix=V, face_matrix=F))
+    mesh_set.meshing_isotropic_explicit_remeshing(iterations=1, checksurfdist=True,
                                                 featuredeg=30.0, adaptive=True)
     V2, F2 = analytic.articulated_figure()
     assert np.array_equal(V, V2) and np.array_equal(F, F2)
@@ -147,10 +148,10 @@ def test_building_the_figure_leaves_pymeshlab_s_defaults_alone():
     V, F = analytic.ellipsoid(1.0, 0.2, 1.0, 24, 24)
 
     def remeshed():
-        meshes = pymeshlab.MeshSet()
-        meshes.add_mesh(pymeshlab.Mesh(vertex_matrix=V, face_matrix=F))
-        meshes.meshing_isotropic_explicit_remeshing(targetlen=pymeshlab.PureValue(0.05))
-        return meshes.current_mesh().vertex_matrix()
+        mesh_set = pymeshlab.MeshSet()
+        mesh_set.add_mesh(pymeshlab.Mesh(vertex_matrix=V, face_matrix=F))
+        mesh_set.meshing_isotropic_explicit_remeshing(targetlen=pymeshlab.PureValue(0.05))
+        return mesh_set.current_mesh().vertex_matrix()
 
     before = remeshed()
     analytic.articulated_figure(**COARSE)
@@ -171,7 +172,7 @@ def test_a_config_entry_goes_through_the_schema_and_the_catalog():
     entry = mesh_catalog(config, REPO)["figure"]
     V, F = analytic.make_shape("articulated_figure", **entry["params"], **entry["resolution"])
     assert entry["params"] == {} and entry["resolution"] == COARSE and entry["facets"] == len(F)
-    assert analytic.is_closed(F) and analytic.signed_volume(V, F) > 0
+    assert meshes.is_closed(F) and meshes.signed_volume(V, F) > 0
     truth = analytic.facet_truth("articulated_figure", V, F, **entry["params"])
     radii = {c.radius for c in SKELETON}
     assert truth.shape == (len(F),) and set(np.unique(truth[np.isfinite(truth)])) == radii

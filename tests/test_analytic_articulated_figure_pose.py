@@ -5,6 +5,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 import analytic
+import meshes
 from analytic.articulated_skeleton import CAPSULE_NAMES, SKELETON
 
 BY_NAME = {c.name: c for c in SKELETON}
@@ -100,7 +101,7 @@ def test_a_number_is_degrees_about_y_and_the_torso_turns_everything(figure):
     turn = Rotation.from_rotvec(np.radians([0.0, 0.0, 20.0])).as_matrix()
     posed = analytic.articulated_figure_pose(V, {"torso": [0.0, 0.0, 20.0]})
     np.testing.assert_allclose(posed, V @ turn.T, atol=1e-12)  # about its centre, the origin
-    assert analytic.signed_volume(posed, F) == pytest.approx(analytic.signed_volume(V, F),
+    assert meshes.signed_volume(posed, F) == pytest.approx(meshes.signed_volume(V, F),
                                                              rel=1e-12)
 
 
@@ -109,8 +110,8 @@ def test_the_pose_is_deterministic_and_keeps_the_facets_outward(figure):
     angles = {"neck": -20.0, "head": 15.0, "tail": 40.0, "front_right_upper": -25.0}
     posed = analytic.articulated_figure_pose(V, angles)
     assert np.array_equal(posed, analytic.articulated_figure_pose(V, dict(angles)))
-    assert analytic.is_closed(F) and analytic.signed_volume(posed, F) > 0
-    assert analytic.signed_volume(posed, F) == pytest.approx(analytic.signed_volume(V, F),
+    assert meshes.is_closed(F) and meshes.signed_volume(posed, F) > 0
+    assert meshes.signed_volume(posed, F) == pytest.approx(meshes.signed_volume(V, F),
                                                              rel=0.01)
 
 

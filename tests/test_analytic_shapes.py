@@ -5,6 +5,7 @@ import pytest
 import trimesh
 
 import analytic
+import meshes
 
 
 @pytest.mark.parametrize(
@@ -21,7 +22,7 @@ def test_meshes_are_closed_outward_and_consistent(build, facets):
     mesh = trimesh.Trimesh(V, F, process=False)
     assert len(F) == facets
     assert mesh.is_watertight and mesh.is_winding_consistent
-    assert analytic.signed_volume(V, F) > 0
+    assert meshes.signed_volume(V, F) > 0
     # every facet faces away from the centre: outward, not merely consistent
     normals = np.cross(V[F[:, 1]] - V[F[:, 0]], V[F[:, 2]] - V[F[:, 0]])
     centroids = V[F].mean(axis=1)
@@ -31,9 +32,9 @@ def test_meshes_are_closed_outward_and_consistent(build, facets):
 
 def test_mesh_volumes_converge_to_the_analytic_ones():
     V, F = analytic.ellipsoid(0.5, 0.8, 1.0, 200, 200)
-    assert analytic.signed_volume(V, F) == pytest.approx(4 / 3 * np.pi * 0.4, rel=1e-3)
+    assert meshes.signed_volume(V, F) == pytest.approx(4 / 3 * np.pi * 0.4, rel=1e-3)
     V, F = analytic.torus(2.0, 0.5, 200, 200)
-    assert analytic.signed_volume(V, F) == pytest.approx(2 * np.pi**2 * 2.0 * 0.25, rel=1e-3)
+    assert meshes.signed_volume(V, F) == pytest.approx(2 * np.pi**2 * 2.0 * 0.25, rel=1e-3)
 
 
 def test_bad_shape_parameters_are_refused():

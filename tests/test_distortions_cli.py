@@ -6,6 +6,7 @@ import pytest
 import trimesh
 
 import analytic
+import meshes
 
 
 def run(*args, cwd):
@@ -28,7 +29,7 @@ def test_written_soup_keeps_its_facets(suffix, sphere_file, tmp_path):
     result = run("soup", 0.3, sphere_file, out, cwd=tmp_path)
     assert result.returncode == 0, result.stderr
     assert result.stdout.count("\n") == 1 and "1740 facets" in result.stdout
-    V2, F2 = analytic.load_mesh(out)
+    V2, F2 = meshes.load_mesh(out)
     assert len(F2) == 1740 and len(V2) == 3 * 1740
     assert sorted(p.name for p in tmp_path.iterdir()) == sorted([sphere_file.name, out.name])
 
@@ -38,7 +39,7 @@ def test_seed_reaches_the_distortion(sphere_file, tmp_path):
     for seed in (0, 0, 1):
         out = tmp_path / f"noise{len(written)}.ply"
         assert run("noise", 0.01, sphere_file, out, "--seed", seed, cwd=tmp_path).returncode == 0
-        written.append(analytic.load_mesh(out)[0])
+        written.append(meshes.load_mesh(out)[0])
     assert np.array_equal(written[0], written[1]) and not np.allclose(written[0], written[2])
 
 

@@ -6,6 +6,7 @@ from scipy.spatial.distance import pdist
 
 import analytic
 import distortions
+import meshes
 from distortions import pose, rigid, smoothing
 
 
@@ -28,7 +29,7 @@ def edge_count(F):
 def test_noise_is_uniform_along_the_normals_and_bounded():
     V, F = analytic.sphere(n_lon=200, n_lat=200)
     s = 0.02
-    half = s * analytic.bounding_box_diagonal(V) / 2
+    half = s * meshes.bounding_box_diagonal(V) / 2
     V2, F2 = distortions.apply("noise", V, F, s, seed=1)
     assert np.array_equal(F2, F)
     N = igl.per_vertex_normals(V, F, igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_ANGLE)
@@ -111,7 +112,7 @@ def test_simplification_hits_its_edge_target(fraction, sphere):
     V, F = sphere
     F2 = distortions.apply("simplification", V, F, fraction)[1]
     assert abs(edge_count(F2) / (fraction * edge_count(F)) - 1) < 0.10
-    assert analytic.is_closed(F2)
+    assert meshes.is_closed(F2)
 
 
 def test_simplification_refuses_fewer_than_100_facets(sphere):
@@ -135,8 +136,8 @@ def test_simplification_keeping_everything_is_the_identity(sphere):
 def test_remeshing_stays_closed_at_the_target_edge_length(name, level):
     V, F = analytic.sphere(n_lon=40, n_lat=40)
     V2, F2 = distortions.apply(name, V, F, level)
-    assert analytic.is_closed(F2)
-    assert analytic.signed_volume(V2, F2) > 0
+    assert meshes.is_closed(F2)
+    assert meshes.signed_volume(V2, F2) > 0
     ratio = edge_lengths(V2, F2).mean() / (level * edge_lengths(V, F).mean())
     assert abs(ratio - 1) < 0.20
     assert abs(np.linalg.norm(V2, axis=1).mean() - 1) < 0.02
@@ -185,8 +186,8 @@ def test_scaling_is_exact_about_the_bounding_box_centre(alpha):
     assert np.array_equal(F2, F)
     assert np.allclose(V2, centre + alpha * (V - centre), rtol=1e-14, atol=0)
     assert np.allclose((V2.min(axis=0) + V2.max(axis=0)) / 2, centre, rtol=1e-14)
-    assert np.isclose(analytic.bounding_box_diagonal(V2),
-                      alpha * analytic.bounding_box_diagonal(V), rtol=1e-14)
+    assert np.isclose(meshes.bounding_box_diagonal(V2),
+                      alpha * meshes.bounding_box_diagonal(V), rtol=1e-14)
 
 
 def fitted_linear_part(V, V2):
@@ -206,7 +207,7 @@ def test_rigid_motion_is_exact(angle, sphere):
     assert np.allclose(R @ R.T, np.eye(3), atol=1e-13) and np.isclose(np.linalg.det(R), 1)
     assert np.allclose(R @ rigid.AXIS, rigid.AXIS, atol=1e-13)
     assert np.isclose(np.trace(R), 1 + 2 * np.cos(np.radians(angle)), atol=1e-13)
-    shift = analytic.bounding_box_diagonal(V) * rigid.DIRECTION
+    shift = meshes.bounding_box_diagonal(V) * rigid.DIRECTION
     centre = (V.min(axis=0) + V.max(axis=0)) / 2
     assert np.allclose(V2.mean(axis=0), R @ (V.mean(axis=0) - centre) + centre + shift)
     if angle == 0.0:

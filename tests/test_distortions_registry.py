@@ -3,6 +3,7 @@ import pytest
 
 import analytic
 import distortions
+from meshes import MeshError, is_closed, load_mesh
 
 ONE_TO_ONE = {"noise", "smoothing", "soup", "scaling", "rigid", "pose", "skeletal_pose"}
 LEVELS = {
@@ -59,7 +60,7 @@ def test_unknown_name_lists_the_valid_names(sphere):
 
 
 def test_mesh_is_checked_where_it_enters():
-    with pytest.raises(analytic.MeshError, match="face indices"):
+    with pytest.raises(MeshError, match="face indices"):
         distortions.apply("scaling", np.eye(3), [[0, 1, 5]], 2.0)
 
 
@@ -118,7 +119,7 @@ def test_same_seed_same_output_other_seed_other_output(sphere):
 
 
 def test_every_distortion_runs_on_the_fish(shared_meshes):
-    V, F = analytic.load_mesh(shared_meshes / "fish.obj")
+    V, F = load_mesh(shared_meshes / "fish.obj")
     assert len(F) == 21568
     for name in distortions.names():
         if name in OWN_SHAPE:
@@ -127,5 +128,5 @@ def test_every_distortion_runs_on_the_fish(shared_meshes):
         if distortions.one_to_one(name):
             assert len(F2) == len(F), name
         else:
-            assert analytic.is_closed(F2), name
+            assert is_closed(F2), name
         assert np.all(np.isfinite(V2)), name

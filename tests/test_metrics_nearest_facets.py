@@ -3,6 +3,7 @@ import pytest
 import trimesh
 
 import analytic
+import meshes
 from metrics import nearest_facets, robustness
 
 
@@ -90,7 +91,7 @@ def test_point_to_triangle_not_centroid_distance():
 
 def test_bad_mesh_raises_mesh_error(sphere):
     V, F = sphere
-    with pytest.raises(analytic.MeshError):
+    with pytest.raises(meshes.MeshError):
         nearest_facets(V, F, V, F[:, :2])
     with pytest.raises(ValueError):
         nearest_facets(V, F, V, np.zeros((0, 3), dtype=int))

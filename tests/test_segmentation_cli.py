@@ -9,8 +9,9 @@ import trimesh
 from test_segmentation_segment_by_thickness import THICK, THIN, two_slabs
 
 import analytic
+import meshes
 import segmentation
-from analytic.write_ply import write_ply
+from meshes.write_ply import write_ply
 
 
 def _segmentation(*args):
@@ -55,7 +56,7 @@ def test_runs_are_averaged_and_the_options_reach_the_segmentation(slab_files, tm
     result = _segmentation(mesh, "--values", tmp_path / "runs.npy", "--clusters", 3,
                            "--smoothing-lambda", 0.01, "--seed", 4, "--out", tmp_path / "r")
     assert result.returncode == 0, result.stderr
-    V, F = analytic.load_mesh(mesh)
+    V, F = meshes.load_mesh(mesh)
     with np.errstate(invalid="ignore"):
         mean = np.nanmean(runs, axis=0)
     expected, _ = segmentation.segment_by_thickness(V, F, mean, clusters=3,
@@ -72,7 +73,7 @@ def test_without_values_the_estimator_runs_on_the_mesh(tmp_path):
     assert "thickness from sdf" in result.stdout
     import thickness
 
-    V, F = analytic.load_mesh(mesh)
+    V, F = meshes.load_mesh(mesh)
     expected, _ = segmentation.segment_by_thickness(V, F, thickness.sdf(V, F, seed=2), seed=2)
     np.testing.assert_array_equal(np.load(tmp_path / "torus_segments.npy"), expected)
     assert (tmp_path / "torus_segments.ply").is_file()

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 import analytic
+import meshes
 import segmentation
 from segmentation.smoothness_weights import dihedral_angles
 
@@ -53,7 +54,7 @@ def _two_facets(bend_degrees, concave):
 
 def test_two_slabs_with_their_exact_radii_give_exactly_the_two_slabs(slabs):
     V, F, part = slabs
-    assert analytic.is_closed(F) and len(F) > 400
+    assert meshes.is_closed(F) and len(F) > 400
     values = np.where(part == 1, THIN, THICK)
     segments, clusters = segmentation.segment_by_thickness(V, F, values)
     # segments are numbered thinnest first: the slab is 0, the box 1

@@ -8,6 +8,7 @@ import pytest
 import trimesh
 
 import analytic
+import meshes
 
 FAST = ["--n-tilde", "3000"]
 
@@ -50,7 +51,7 @@ def test_runs_average_seeds_and_print_the_instability(torus_file, tmp_path):
                         *FAST)
     assert result.returncode == 0, result.stderr
     assert "2 runs, global instability" in result.stdout
-    V, F = analytic.load_mesh(torus_file)
+    V, F = meshes.load_mesh(torus_file)
     import thickness
 
     expected = (thickness.robust(V, F, seed=5, n_tilde=3000)
@@ -70,7 +71,7 @@ def test_normal_and_cloud_options_reach_t(torus_file, tmp_path, options, paramet
     out = tmp_path / "t.npy"
     result = _thickness(torus_file, "--method", "t", "--out", out, *options, *FAST)
     assert result.returncode == 0, result.stderr
-    V, F = analytic.load_mesh(torus_file)
+    V, F = meshes.load_mesh(torus_file)
     import thickness
 
     expected = thickness.robust(V, F, seed=0, n_tilde=3000, **parameters)

@@ -18,8 +18,8 @@ import pytest
 from sequential_reference import robust_distance_sequential
 
 import analytic
-from analytic.load_mesh import load_mesh
 from distortions import noise, soup
+from meshes.load_mesh import load_mesh
 from thickness import _core, embree_library, robust, sdf
 from thickness.ray_caster import RayCaster
 from thickness.robust_distance import robust_distance

@@ -6,12 +6,13 @@ import trimesh
 
 import analytic
 import distortions
+import meshes
 from thickness.facet_frames import facet_frames
 from thickness.point_normals import point_normals
 
 
 def _inward(V, F):
-    return facet_frames(V, F, analytic.bounding_box_diagonal(V))[1]
+    return facet_frames(V, F, meshes.bounding_box_diagonal(V))[1]
 
 
 def _at_corners(V, F, weighting):

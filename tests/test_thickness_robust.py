@@ -8,6 +8,7 @@ import trimesh
 from generated_shapes import l_bracket
 
 import analytic
+import meshes
 import thickness
 
 SEEDS = range(4)
@@ -84,7 +85,7 @@ def test_scale_and_translation_equivariance(method):
     V, F = analytic.torus(2.0, 0.5, 24, 16)
     kwargs = {"n_tilde": 2e4} if method is thickness.robust else {}
     reference = method(V, F, seed=3, **kwargs)
-    b = analytic.bounding_box_diagonal(V)
+    b = meshes.bounding_box_diagonal(V)
     for alpha in (1e-3, 1e3):
         scaled = method(V * alpha, F, seed=3, **kwargs)
         assert abs(np.mean(scaled / (alpha * reference)) - 1.0) <= 1e-4
@@ -110,7 +111,7 @@ def _non_convex(name, shared_meshes_folder):
         return l_bracket(size=300.0, max_edge=50.0)
     if not shared_meshes_folder.is_dir():
         pytest.skip(f"../shared/meshes not found: no folder {shared_meshes_folder}")
-    return analytic.load_mesh(shared_meshes_folder / name)
+    return meshes.load_mesh(shared_meshes_folder / name)
 
 
 @pytest.mark.parametrize("alpha", [1e-3, 1e3])
@@ -129,7 +130,7 @@ def test_scaling_a_non_convex_mesh_scales_every_facet(name, alpha):
 
 def test_robust_passes_d_max_as_a_length_in_the_mesh_units(monkeypatch):
     V, F = l_bracket(size=300.0, max_edge=100.0)
-    b = analytic.bounding_box_diagonal(V)
+    b = meshes.bounding_box_diagonal(V)
     seen = {}
     robust_module = importlib.import_module("thickness.robust")  # the package exports the function
     real = robust_module.robust_distance
@@ -160,7 +161,7 @@ def test_rotation_changes_values_only_within_the_instability():
 def test_info_reports_the_counts():
     V, F = analytic.sphere()
     t, info = thickness.robust(V, F, return_info=True)
-    b2 = analytic.bounding_box_diagonal(V) ** 2
+    b2 = meshes.bounding_box_diagonal(V) ** 2
     area = trimesh.Trimesh(V, F).area
     assert info["n"] == round(1e5 * area / b2)
     assert info["k"] == round(info["n"] * 72 / 1740)
@@ -247,7 +248,7 @@ def test_the_vertex_normal_of_each_point_is_its_cone_axis_and_its_front_test(mon
     seen = _spy_on_normals(monkeypatch)
     _, info = thickness.robust(V, F, seed=0, n_tilde=2e3, normals="vertex",
                                vertex_weighting=weighting, return_info=True)
-    inward = facet_frames(V, F, analytic.bounding_box_diagonal(V))[1]
+    inward = facet_frames(V, F, meshes.bounding_box_diagonal(V))[1]
     n = info["n"]
     assert len(seen["P"]) == n + len(F)  # samples then the queries (the centroids)
     expected, _ = point_normals(V, F, inward, seen["facets"],
@@ -272,7 +273,7 @@ def test_given_queries_take_the_vertex_normal_at_their_point(monkeypatch):
     points = np.einsum("ij,ijk->ik", weights, V[F[facets]])
     seen = _spy_on_normals(monkeypatch)
     thickness.robust(V, F, queries=(points, facets), seed=0, n_tilde=2e3, normals="vertex")
-    inward = facet_frames(V, F, analytic.bounding_box_diagonal(V))[1]
+    inward = facet_frames(V, F, meshes.bounding_box_diagonal(V))[1]
     expected, _ = point_normals(V, F, inward, facets, weights, "angle")
     np.testing.assert_allclose(seen["NQ"], expected, atol=1e-12)
 
@@ -289,7 +290,7 @@ def test_cancelling_vertex_normals_fall_back_to_the_facet_normal(monkeypatch):
     assert info["normal_fallbacks"] == np.count_nonzero(on_flap) > 2
     from thickness.facet_frames import facet_frames
 
-    inward = facet_frames(V, F, analytic.bounding_box_diagonal(V))[1]
+    inward = facet_frames(V, F, meshes.bounding_box_diagonal(V))[1]
     np.testing.assert_array_equal(seen["N"][on_flap], inward[seen["facets"][on_flap]])
 
 
@@ -357,6 +358,6 @@ def test_a_segment_grazing_its_own_facet_is_not_declared_clear(shared_meshes):
     # segment 0.06 degrees above the facet that crosses facet 293: after 4 own-facet re-casts
     # the ray caster gave up and called it clear (t = 0.658). With enough re-casts it is
     # occluded and the facet sees nothing.
-    V, F = analytic.load_mesh(shared_meshes / "lion_pose2.obj")
+    V, F = meshes.load_mesh(shared_meshes / "lion_pose2.obj")
     t, info = thickness.robust(V, F, seed=0, bounded_search=False, return_info=True)
     assert np.isnan(t[1874]) and info["no_visible_queries"] == 1

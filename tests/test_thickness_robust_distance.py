@@ -6,6 +6,7 @@ import trimesh
 from sequential_reference import robust_distance_sequential
 
 import analytic
+import meshes
 from thickness.facet_frames import facet_frames
 from thickness.half_diameter_points import half_diameter_points
 from thickness.ray_caster import RayCaster
@@ -61,7 +62,7 @@ def test_batched_equals_sequential_on_a_torus(k, d_max):
 
 
 def test_batched_equals_sequential_on_the_u_part(shared_meshes):
-    V, F = analytic.load_mesh(shared_meshes / "u.off")
+    V, F = meshes.load_mesh(shared_meshes / "u.off")
     caster, D, centroids, inward = _cloud(V, F, 800, seed=5)
     queries = np.arange(len(F))
     for k, d_max in [(15, 0.2), (60, 0.02)]:

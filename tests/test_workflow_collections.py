@@ -11,7 +11,8 @@ import numpy as np
 import pandas as pd
 import trimesh
 
-from analytic import make_shape, mesh_file_facts
+from analytic import make_shape
+from meshes import mesh_file_facts
 
 REPO = Path(__file__).resolve().parents[1]
 
@@ -81,7 +82,7 @@ def test_the_facts_of_a_file_are_read_once_and_again_when_it_changes(tmp_path, m
     paths = [str(tmp_path / "ball.obj"), str(tmp_path / "empty.obj")]
     first = mesh_file_facts(paths, cache)
     assert first[paths[0]]["facets"] == 216 and first[paths[1]]["error"].endswith("the file is empty")
-    module = sys.modules["analytic.mesh_file_facts"]  # the package exports the function
+    module = sys.modules["meshes.mesh_file_facts"]  # the package exports the function
 
     def refuse(path):
         raise AssertionError(f"{path} was read again")

@@ -13,8 +13,9 @@ from pathlib import Path
 import pytest
 import trimesh
 
-from analytic import make_shape, mesh_source
-from analytic.software_environment import LOG_PREFIX
+from analytic import make_shape
+from meshes import mesh_source
+from pipeline.software_environment import LOG_PREFIX
 
 REPO = Path(__file__).resolve().parents[1]
 #: A well-formed sha256 that no test file has.

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 import analytic
-from analytic.write_ply import write_ply
+from meshes.write_ply import write_ply
 from metrics.segmentation_table import segmentation_table
 from segmentation import segment_by_thickness
 from segmentation.segment_runs import segment_runs

@@ -9,12 +9,12 @@ import pytest
 
 from analytic import make_shape
 from analytic.mesh_catalog import mesh_catalog
-from analytic.read_ply import read_ply
-from analytic.software_environment import LOG_PREFIX
-from analytic.source_hash import source_hash
-from analytic.write_ply import write_ply
 from distortions import apply
 from distortions.plan import level_string, plan
+from meshes.read_ply import read_ply
+from meshes.write_ply import write_ply
+from pipeline.software_environment import LOG_PREFIX
+from pipeline.source_hash import source_hash
 
 REPO = Path(__file__).resolve().parents[1]
 

@@ -23,8 +23,8 @@ def apply(V, F, level, rng):
 def test_a_toy_distortion_appears_in_the_dry_run(tmp_path):
     copy = tmp_path / "repo"
     copy.mkdir()
-    for name in ("Snakefile", "config", "analytic", "distortions", "thickness", "segmentation",
-                 "metrics", "reports"):
+    for name in ("Snakefile", "config", "pipeline", "meshes", "analytic", "distortions",
+                 "thickness", "segmentation", "metrics", "reports"):
         source = REPO / name
         if source.is_dir():
             shutil.copytree(source, copy / name, ignore=shutil.ignore_patterns("__pycache__"))

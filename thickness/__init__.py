@@ -1,6 +1,9 @@
 """The two thickness estimators: delta_SDF (the baseline) and the robust t.
 
-Third stage of the data flow (analytic -> distortions -> thickness -> metrics -> reports).
+A stage of the data flow
+(pipeline -> meshes -> analytic -> distortions -> thickness -> segmentation -> metrics -> reports);
+it imports only from ``pipeline``, ``meshes`` and
+(in ``python -m thickness.bench``) ``analytic``.
 """
 
 from .robust import robust

@@ -4,11 +4,11 @@ import numbers
 
 import numpy as np
 
-from analytic import check_mesh
+from meshes import check_mesh
 
 
 def check_input(V, F):
-    """Coerce and validate a mesh (see :func:`analytic.check_mesh`); reorient an inside-out one."""
+    """Coerce and validate a mesh (see :func:`meshes.check_mesh`); reorient an inside-out one."""
     return check_mesh(V, F, reorient=True)
 
 

@@ -8,7 +8,8 @@ from pathlib import Path
 import numpy as np
 from tqdm import tqdm
 
-from analytic import MeshError, atomic_output, load_mesh
+from meshes import MeshError, load_mesh
+from pipeline import atomic_output
 
 from .robust import robust
 from .sdf import sdf

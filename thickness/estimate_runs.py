@@ -5,9 +5,9 @@ import time
 
 import numpy as np
 
-from analytic import atomic_output
-from analytic.read_ply import read_ply
-from analytic.workflow_step import run_step
+from meshes.read_ply import read_ply
+from pipeline import atomic_output
+from pipeline.workflow_step import run_step
 from thickness import robust, sdf
 
 ESTIMATORS = {"sdf": sdf, "t": robust}

@@ -2,9 +2,9 @@
 
 import numpy as np
 
-from analytic import bounding_box_diagonal
-from analytic.read_ply import read_ply
-from analytic.workflow_step import run_step
+from meshes import bounding_box_diagonal
+from meshes.read_ply import read_ply
+from pipeline.workflow_step import run_step
 from thickness.estimate_runs import estimate_runs
 
 

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from analytic import atomic_output
+from pipeline import atomic_output
 
 #: Facets with no value (NaN) are drawn in this neutral grey.
 NO_VALUE_RGBA = (128, 128, 128, 255)

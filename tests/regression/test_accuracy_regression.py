@@ -30,7 +30,7 @@ import pandas as pd
 import pytest
 
 from analytic import articulated_figure
-from analytic.mesh_fingerprint import mesh_fingerprint
+from meshes.mesh_fingerprint import mesh_fingerprint
 
 from .smoke import global_figures, run_smoke_tables
 

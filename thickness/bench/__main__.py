@@ -25,7 +25,7 @@ from pathlib import Path
 import numpy as np
 
 import analytic
-from analytic.load_mesh import load_mesh
+from meshes.load_mesh import load_mesh
 
 from .. import _core
 from ..facet_frames import facet_frames

@@ -15,7 +15,7 @@ def expand_collection_names(config, members):
     config : dict
         A validated workflow config.
     members : dict
-        Collection name -> its accepted mesh names (:func:`analytic.mesh_collections`).
+        Collection name -> its accepted mesh names (:func:`meshes.mesh_collections`).
 
     Returns
     -------

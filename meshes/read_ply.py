@@ -1,4 +1,4 @@
-"""Read back a mesh written by :func:`analytic.write_ply.write_ply`, without trimesh."""
+"""Read back a mesh written by :func:`meshes.write_ply.write_ply`, without trimesh."""
 
 import numpy as np
 
@@ -10,7 +10,7 @@ def read_ply(path):
 
     The workflow's intermediate meshes are all written by :func:`write_ply`; reading them
     this way skips importing trimesh (a third of a second per job, over hundreds of jobs).
-    Any other file goes through :func:`analytic.load_mesh`.
+    Any other file goes through :func:`meshes.load_mesh`.
 
     Parameters
     ----------
@@ -24,7 +24,7 @@ def read_ply(path):
     Raises
     ------
     MeshError
-        From :func:`analytic.load_mesh` for a file this reader does not recognise.
+        From :func:`meshes.load_mesh` for a file this reader does not recognise.
     """
     with open(path, "rb") as handle:
         start = handle.read(512)

@@ -12,8 +12,8 @@ def mesh_collections(config, root, cache_file=None):
 
     A pattern that matches no file is a row of ``skipped`` (and a warning), not an error,
     so that a profile naming a folder that is absent on this machine still runs the rest.
-    Each file is read once (then remembered, :func:`analytic.mesh_file_facts`) and checked as
-    a reference mesh of the benchmark (:func:`analytic.load_benchmark_mesh`); a file that
+    Each file is read once (then remembered, :func:`meshes.mesh_file_facts`) and checked as
+    a reference mesh of the benchmark (:func:`meshes.load_benchmark_mesh`); a file that
     cannot be read or is refused (empty, not a mesh, a triangle soup, ...) is left out with
     its reason, so one bad file of a collection never stops the run.
 
@@ -21,7 +21,7 @@ def mesh_collections(config, root, cache_file=None):
     ----------
     config : dict
         A validated workflow config; ``config["collections"]`` maps a collection's name to
-        a folder or glob (:func:`analytic.collection_files`).
+        a folder or glob (:func:`meshes.collection_files`).
     root : str or Path
         The repository (relative patterns are relative to it).
     cache_file : str or Path, optional

@@ -4,9 +4,9 @@ import hashlib
 import urllib.request
 from pathlib import Path
 
-from analytic.atomic_output import atomic_output
-from analytic.check_mesh import MeshError
-from analytic.workflow_step import run_step
+from meshes.check_mesh import MeshError
+from pipeline.atomic_output import atomic_output
+from pipeline.workflow_step import run_step
 
 #: Seconds without a byte from the server before the download gives up (the rule retries).
 TIMEOUT = 60

@@ -16,16 +16,20 @@ import sys
 import time
 import traceback
 
-from .check_mesh import MeshError
 from .software_environment import environment_log_line
 
 #: User mistakes (a bad mesh file, a level out of range, a failing estimate with a reason):
 #: one line in the log, no traceback. Anything else is a bug and keeps its traceback.
-EXPECTED = (MeshError, ValueError, OSError)
+#: ``meshes.MeshError``, a bad mesh, is a ``ValueError``.
+EXPECTED = (ValueError, OSError)
 
 
 def run_step(snakemake, main):
     """Call ``main(snakemake)`` with stdout and stderr appended to the job's log.
+
+    The log's first line names the lock (its SHA-256) and the versions of the libraries that
+    move the numbers. Exits with status 1 after writing ``error: <message>`` as the last line
+    of the log when ``main`` raises one of :data:`EXPECTED`.
 
     Parameters
     ----------
@@ -33,10 +37,6 @@ def run_step(snakemake, main):
         The object Snakemake injects into a ``script:``.
     main : callable
         Takes ``snakemake``; raises on failure.
-
-    The log's first line names the lock (its SHA-256) and the versions of the libraries that
-    move the numbers. Exits with status 1 after writing ``error: <message>`` as the last line
-    of the log when ``main`` raises one of :data:`EXPECTED`.
     """
     log = snakemake.log[0] if len(snakemake.log) else None
     threads = str(max(1, int(getattr(snakemake, "threads", 1) or 1)))

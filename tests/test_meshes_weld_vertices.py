@@ -4,7 +4,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from analytic import MeshError, load_benchmark_mesh, make_shape, weld_vertices
+from analytic import make_shape
+from meshes import MeshError, load_benchmark_mesh, weld_vertices
 
 
 def _unwelded(V, F, jitter=0.0, seed=0):

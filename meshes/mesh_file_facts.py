@@ -5,7 +5,8 @@ import json
 import os
 from pathlib import Path
 
-from .atomic_output import atomic_output
+from pipeline.atomic_output import atomic_output
+
 from .check_mesh import MeshError
 from .load_benchmark_mesh import load_benchmark_mesh
 

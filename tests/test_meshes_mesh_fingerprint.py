@@ -3,8 +3,9 @@
 import numpy as np
 import pytest
 
-from analytic import make_shape, mesh_fingerprint
-from analytic.mesh_fingerprint import FINGERPRINT_STEP
+from analytic import make_shape
+from meshes import mesh_fingerprint
+from meshes.mesh_fingerprint import FINGERPRINT_STEP
 
 
 @pytest.fixture(scope="module")

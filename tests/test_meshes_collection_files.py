@@ -2,7 +2,7 @@
 
 import pytest
 
-from analytic import collection_files, expand_collection_names
+from meshes import collection_files, expand_collection_names
 
 
 def _touch(root, *paths):

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from .atomic_output import atomic_output
+from pipeline.atomic_output import atomic_output
 
 
 def write_ply(path, V, F):
@@ -10,7 +10,7 @@ def write_ply(path, V, F):
 
     trimesh's own PLY writer stores float32 vertices, which would move every workflow mesh
     by about 1e-7 of its size; this one keeps the float64 coordinates bit for bit, and the
-    faces in order, so that ``analytic.load_mesh(path)`` gives back exactly ``(V, F)``.
+    faces in order, so that ``meshes.load_mesh(path)`` gives back exactly ``(V, F)``.
     The file is written atomically.
 
     Parameters

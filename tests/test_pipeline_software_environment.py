@@ -4,7 +4,7 @@ import hashlib
 import importlib.metadata
 import json
 
-from analytic.software_environment import (
+from pipeline.software_environment import (
     LOCK,
     LOG_PREFIX,
     environment_log_line,
