@@ -53,6 +53,29 @@ TITLES = {
     "fig_ablation": "Ablation - estimator variants",
     "fig_runtime": "Run time",
 }
+#: Figure -> the documentation page and section that explain how it is computed (pages of
+#: docs/, linked in the built site, site/, which `uv run --locked mkdocs build` makes beside
+#: results/).
+FIGURE_DOCS = {
+    "fig05_k": ("estimators", "t", "The estimators: t"),
+    "fig06_gallery": ("estimators", "t", "The estimators: t"),
+    "fig07_sphere_torus": ("metrics", "the-metrics", "Metrics: accuracy"),
+    "fig08_ellipsoids": ("metrics", "the-metrics", "Metrics: accuracy"),
+    "fig09_instability": ("metrics", "the-metrics", "Metrics: instability"),
+    "fig10_poses": ("distortions", "the-distortions", "Distortions: pose"),
+    "fig11_pose": ("distortions", "the-distortions", "Distortions: pose"),
+    "fig12_noise": ("distortions", "the-distortions", "Distortions: noise"),
+    "fig13_smoothing": ("distortions", "the-distortions", "Distortions: smoothing"),
+    "fig14_soup": ("distortions", "the-distortions", "Distortions: triangle soup"),
+    "fig15_simplification": ("distortions", "the-distortions", "Distortions: simplification"),
+    "fig16_remeshing": ("distortions", "the-distortions", "Distortions: remeshing"),
+    "fig17_segmentation": ("segmentation", "the-method", "Segmentation: the method"),
+    "fig18_segment_counts": ("segmentation", "in-the-workflow", "Segmentation in the workflow"),
+    "fig_segmentation_parts": ("articulated-figure", "exact-answers",
+                               "The articulated figure: exact answers"),
+    "fig_ablation": ("metrics", "variants-and-the-ablation", "Metrics: variants and the ablation"),
+    "fig_runtime": ("results", "speed", "Results: speed"),
+}
 #: Distortion -> the SPEC section 9 quantity whose meshes the paper measured it on.
 PAPER_EXPERIMENT = {"noise": "noise", "smoothing": "smoothing", "soup": "soup",
                     "simplification": "simplification", "remeshing": "remeshing",
@@ -114,7 +137,7 @@ def report_html(figures, tables, config, names, out, configfiles=(), invocation_
         data = base64.b64encode(Path(path).read_bytes()).decode("ascii")
         parts.append(f"<section id='{name}'><h2>{html.escape(TITLES.get(name, name))}</h2>"
                      f"<img alt='{name}' src='data:image/png;base64,{data}'>"
-                     f"<p class='caption'>{captions.get(name, '')}</p></section>")
+                     f"<p class='caption'>{captions.get(name, '')}</p>{_docs_link(name)}</section>")
     parts.append("<h2>Tables</h2><p>Long form, in <code>results/tables/</code>: "
                  + ", ".join(f"<code>{n}.csv</code> ({len(f)} rows)" for n, f in t.items())
                  + ". Skipped meshes (distortion empty) and levels:</p>" + _frame(t["skipped"])
@@ -693,6 +716,16 @@ def _floors_phrase(floor, members):
         f"{_pct(floor_of[m])} ({_LABEL[m]})" for m in ("sdf", "t") if m in floor_of))
 
 
+def _docs_link(name):
+    """A link to the documentation section that explains the figure ``name`` (none if unknown)."""
+    if name not in FIGURE_DOCS:
+        return ""
+    page, anchor, label = FIGURE_DOCS[name]
+    return (f"<p class='small'>How it is computed: <a href='../site/{page}/index.html#{anchor}'>"
+            f"{html.escape(label)}</a> (the documentation site; <code>uv run --locked mkdocs "
+            "build</code> writes it to <code>site/</code>).</p>")
+
+
 def _software(lock, logs):
     """The lock's hash, whether the installed versions are the lock's, which locks the jobs ran
     under, then the versions of the packages that move the numbers."""
@@ -716,22 +749,34 @@ def _software(lock, logs):
 
 
 def _job_locks(logs, digest):
-    """Which locks the jobs' logs name on their first line (one, this page's, when all is well)."""
-    counts = {}
+    """Which locks and library versions the jobs' logs name on their first line.
+
+    Two locks that hold the same versions of the packages that move the numbers (one only
+    added documentation tools, say) computed the same numbers; other versions did not.
+    """
+    locks, versions = {}, {}
     for log in Path(logs).rglob("*.log"):
         with open(log, errors="replace") as handle:
             first = handle.readline()
         if first.startswith(LOG_PREFIX):
-            job_lock = first[len(LOG_PREFIX):].split(";")[0].strip()
-            counts[job_lock] = counts.get(job_lock, 0) + 1
-    if not counts:
+            job_lock, _, job_versions = first[len(LOG_PREFIX):].strip().partition(";")
+            locks[job_lock.strip()] = locks.get(job_lock.strip(), 0) + 1
+            versions[job_versions.strip()] = versions.get(job_versions.strip(), 0) + 1
+    if not locks:
         return "no job log names a lock"
-    if list(counts) == [digest]:
-        return f"all {counts[digest]} job logs name this lock"
+    total = sum(locks.values())
+    if len(versions) > 1:
+        listed = "; ".join(f"{html.escape(v)} ({n} jobs)"
+                           for v, n in sorted(versions.items(), key=lambda kv: -kv[1]))
+        return ("<b class='v-does-not-hold'>the job logs name several versions of the libraries "
+                "that move the numbers</b> (results of different environments are mixed; rerun "
+                f"them): {listed}")
+    if list(locks) == [digest]:
+        return f"all {total} job logs name this lock"
     listed = ", ".join(f"<code>{html.escape(k[:16])}</code> ({n} jobs)"
-                       for k, n in sorted(counts.items(), key=lambda kv: -kv[1]))
-    return ("<b class='v-does-not-hold'>the job logs name several locks</b> (results computed "
-            f"under different environments are mixed; rerun them): {listed}")
+                       for k, n in sorted(locks.items(), key=lambda kv: -kv[1]))
+    return (f"the {total} job logs name {len(locks)} locks, all with the same versions of the "
+            f"libraries that move the numbers ({html.escape(next(iter(versions)))}): {listed}")
 
 
 def _normalised(name):

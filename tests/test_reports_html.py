@@ -3,6 +3,7 @@
 import datetime
 import html
 import re
+from pathlib import Path
 
 import matplotlib
 
@@ -15,7 +16,15 @@ from test_metrics_summary_table import GRID, write_tables
 
 from metrics.paper_reference import Families
 from metrics.summary_table import summary_table
-from reports.report_html import report_html, robustness_claims
+from pipeline.software_environment import LOG_PREFIX
+from reports.report_html import (
+    FIGURE_DOCS,
+    TITLES,
+    _docs_link,
+    _job_locks,
+    report_html,
+    robustness_claims,
+)
 
 
 def test_the_report_embeds_its_figures_and_reads_its_numbers_from_the_tables(tmp_path):
@@ -191,3 +200,44 @@ def test_the_report_shows_the_claims_and_compares_captions_within_a_family_only(
     assert "not the same meshes" in remesh  # scaling: ours are not the paper's database
     assert "which are not the paper's database" in page
     assert np.isfinite(pd.read_csv(p["summary"])["ours"]).any()
+
+
+def _slug(heading):
+    """The anchor MkDocs gives a plain heading (lower case, words joined by hyphens)."""
+    words = re.sub(r"[^\w\s-]", "", heading.strip().lower())
+    return re.sub(r"[\s]+", "-", words)
+
+
+def test_every_figure_links_to_a_documentation_section_that_exists():
+    docs = Path(__file__).resolve().parents[1] / "docs"
+    assert set(FIGURE_DOCS) == set(TITLES)
+    for name, (page, anchor, _) in FIGURE_DOCS.items():
+        text = (docs / f"{page}.md").read_text()
+        headings = {_slug(line.lstrip("#")) for line in text.splitlines() if line.startswith("#")}
+        assert anchor in headings, f"{name}: docs/{page}.md has no section #{anchor}"
+    link = _docs_link("fig07_sphere_torus")
+    assert "href='../site/metrics/index.html#the-metrics'" in link
+    assert _docs_link("not_a_figure") == ""
+
+
+def _log(folder, name, lock, numpy="2.4.6"):
+    folder.mkdir(parents=True, exist_ok=True)
+    (folder / name).write_text(f"{LOG_PREFIX}{lock}; python 3.11.7; numpy {numpy}, scipy 1.17.1\n"
+                               "done in 1.00 s\n")
+
+
+def test_the_software_section_says_which_locks_and_versions_the_jobs_ran_under(tmp_path):
+    logs = tmp_path / "logs"
+    _log(logs / "a", "x.log", "1" * 64)
+    _log(logs / "b", "y.log", "1" * 64)
+    assert _job_locks(logs, "1" * 64) == "all 2 job logs name this lock"
+    # another lock with the same versions (documentation tools added): the same numbers
+    _log(logs, "z.log", "2" * 64)
+    same = _job_locks(logs, "1" * 64)
+    assert same.startswith("the 3 job logs name 2 locks, all with the same versions")
+    assert "1111111111111111</code> (2 jobs)" in same and "v-does-not-hold" not in same
+    # another numpy: a mix of environments, said in red
+    _log(logs, "w.log", "3" * 64, numpy="2.5.0")
+    mixed = _job_locks(logs, "1" * 64)
+    assert "v-does-not-hold" in mixed and "numpy 2.5.0, scipy 1.17.1 (1 jobs)" in mixed
+    assert _job_locks(tmp_path / "none", "1" * 64) == "no job log names a lock"
