@@ -1,11 +1,15 @@
 """What each job asks a cluster for: memory and run time from the config and the mesh's size."""
 
+import json
 import re
 import subprocess
 import sys
 from pathlib import Path
 
 REPO = Path(__file__).resolve().parents[1]
+#: The smoke figure's facets, as the regression baseline records them (4,456 under the lock).
+SMOKE_FIGURE_FACETS = json.loads((REPO / "tests/regression/test_accuracy_regression/"
+                                  "figure_fingerprints.json").read_text())["figures"]["smoke"]["facets"]
 
 
 def test_jobs_ask_for_memory_and_time_by_the_meshs_facets(tmp_path):
@@ -21,8 +25,10 @@ def test_jobs_ask_for_memory_and_time_by_the_meshs_facets(tmp_path):
     jobs = {m.group(1): m.group(2) for m in re.finditer(
         r"rule (\w+):\n(?:.*\n)*?\s+resources: ([^\n]+)", done.stdout)}
     resources = {rule: dict(item.split("=", 1) for item in text.split(", ")) for rule, text in jobs.items()}
-    # the smoke figure has 4,456 facets: 500 + 100 x 4.456 MB; 10 + 2 x 4.456 x q/4 (q = 2) min
+    # 4,456 facets: 500 + 100 x 4.456 = 945 MB; 10 + 2 x 4.456 x q/4 (q = 2) = 14 min
+    kfacets = SMOKE_FIGURE_FACETS / 1000
+    memory, runtime = str(int(500 + 100 * kfacets)), str(int(10 + 2 * kfacets * 2 / 4))
     estimate = resources["estimate_reference"]
-    assert (estimate["mem_mb"], estimate["runtime"], estimate["cpus_per_task"]) == ("945", "14", "2")
-    assert (resources["distort"]["mem_mb"], resources["distort"]["runtime"]) == ("945", "10")
+    assert (estimate["mem_mb"], estimate["runtime"], estimate["cpus_per_task"]) == (memory, runtime, "2")
+    assert (resources["distort"]["mem_mb"], resources["distort"]["runtime"]) == (memory, "10")
     assert "mem_mb" in resources["analytic_mesh"]
