@@ -7,6 +7,9 @@ the change:
 
     python -m pytest tests/regression --force-regen
 
+The tables are computed in a scratch folder, unless ``THICKNESS_SMOKE_RUN`` names a folder
+where the smoke profile already ran (``.ci/run`` runs it whole just before the tests).
+
 Tolerances (per column, in TOLERANCES). On one machine the seeded runs are identical from
 run to run; between CPUs they can differ only through floating point: Embree traverses in
 float32 with kernels that depend on the SIMD width, and numpy may take SVML's sin/cos on
@@ -24,6 +27,7 @@ the perturbed run passes every cell.
 
 import importlib.metadata
 import json
+import os
 from pathlib import Path
 
 import pandas as pd
@@ -32,7 +36,7 @@ import pytest
 from analytic import articulated_figure
 from meshes.mesh_fingerprint import mesh_fingerprint
 
-from .smoke import global_figures, run_smoke_tables
+from .smoke import TABLES, global_figures, run_smoke_tables
 
 #: The articulated figure's mesh at the default and at the smoke profile's arguments, as the
 #: baseline was computed on it; regenerated with the baseline (``--force-regen``).
@@ -114,8 +118,20 @@ def test_a_figure_built_by_other_libraries_fails_with_one_line_naming_them(tmp_p
     assert "uv sync --locked" in message
 
 
+#: A folder where the smoke profile already ran (CI runs it whole before the tests, with the
+#: same config and command): its tables are read instead of computed a second time.
+SMOKE_RUN = "THICKNESS_SMOKE_RUN"
+
+
 @pytest.fixture(scope="module")
 def smoke_tables(tmp_path_factory):
+    if os.environ.get(SMOKE_RUN):
+        tables = Path(os.environ[SMOKE_RUN]) / "results" / "tables"
+        missing = [name for name in TABLES if not (tables / f"{name}.csv").is_file()]
+        if missing:
+            pytest.fail(f"{SMOKE_RUN}={os.environ[SMOKE_RUN]} holds no smoke run: "
+                        f"{', '.join(missing)} missing in {tables}", pytrace=False)
+        return tables
     return run_smoke_tables(tmp_path_factory.mktemp("smoke"))
 
 
