@@ -112,8 +112,9 @@ def test_a_figure_built_by_other_libraries_fails_with_one_line_naming_them(tmp_p
         _check_figures(force_regen=False)
     message = str(failure.value)
     here = importlib.metadata.version("manifold3d")
+    built = mesh_fingerprint(*articulated_figure())
     assert "\n" not in message and "at default arguments {}" in message
-    assert "(22490 facets, hash" in message and f"under manifold3d {here}, pymeshlab" in message
+    assert f"({built['facets']} facets, hash {built['sha256']} here under manifold3d {here}" in message
     assert "22596 facets, hash 0000000000000000 under manifold3d 4.0.0" in message
     assert "uv sync --locked" in message
 
