@@ -51,7 +51,7 @@ def software_environment(lock=LOCK):
     differ = [[name, installed[name], " or ".join(sorted(versions))]
               for name, versions in sorted(locked.items())
               if name in installed and installed[name] not in versions]
-    project = _normalise("thickness-bench")
+    project = normalised_name("thickness-bench")
     unlocked = sorted(name for name in installed if name not in locked and name != project)
     return {
         "lock": str(lock),
@@ -116,7 +116,7 @@ def write_environment(path, lock=LOCK):
     return environment
 
 
-def _normalise(name):
+def normalised_name(name):
     """PEP 503's normalised form of a distribution name."""
     return re.sub(r"[-_.]+", "-", name).lower()
 
@@ -126,7 +126,7 @@ def _installed():
     for distribution in importlib.metadata.distributions():
         name = distribution.metadata["Name"]
         if name:
-            versions.setdefault(_normalise(name), distribution.version)
+            versions.setdefault(normalised_name(name), distribution.version)
     return versions
 
 
@@ -139,5 +139,5 @@ def _locked_versions(lock):
         source = package.get("source", {})
         if "editable" in source or "virtual" in source:  # the project itself
             continue
-        locked.setdefault(_normalise(package["name"]), set()).add(package["version"])
+        locked.setdefault(normalised_name(package["name"]), set()).add(package["version"])
     return locked

@@ -26,6 +26,7 @@ from pipeline.software_environment import (
     LOCK,
     LOG_PREFIX,
     environment_mismatch,
+    normalised_name,
     software_environment,
 )
 from pipeline.workflow_step import run_step
@@ -739,7 +740,8 @@ def _software(lock, logs):
         facts.append(_job_locks(logs, digest))
     rows = [("python", environment["python"])]
     for package in PACKAGES:
-        rows.append((package, environment["packages"].get(_normalised(package), "not installed")))
+        installed = environment["packages"].get(normalised_name(package), "not installed")
+        rows.append((package, installed))
     rows.append(("platform", environment["platform"]))
     return ("<ul class='facts'>" + "".join(f"<li>{f}</li>" for f in facts) + "</ul>"
             "<table class='small'>" + "".join(
@@ -777,10 +779,6 @@ def _job_locks(logs, digest):
                        for k, n in sorted(locks.items(), key=lambda kv: -kv[1]))
     return (f"the {total} job logs name {len(locks)} locks, all with the same versions of the "
             f"libraries that move the numbers ({html.escape(next(iter(versions)))}): {listed}")
-
-
-def _normalised(name):
-    return name.lower().replace("_", "-").replace(".", "-")
 
 
 _HEAD = """<!DOCTYPE html><html lang="en"><head><meta charset="utf-8">
