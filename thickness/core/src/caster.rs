@@ -104,7 +104,11 @@ impl Caster {
     fn intersect(&self, origin: &[f64; 3], direction: &[f64; 3], limit: f64) -> (f64, i64) {
         let ray = Ray::new(
             [origin[0] as f32, origin[1] as f32, origin[2] as f32],
-            [direction[0] as f32, direction[1] as f32, direction[2] as f32],
+            [
+                direction[0] as f32,
+                direction[1] as f32,
+                direction[2] as f32,
+            ],
             limit.min(UNLIMITED) as f32,
         );
         count_rays(1, 0);
@@ -124,12 +128,19 @@ impl Caster {
 
     /// `RayCaster.first_hit_local` for one ray: distance and facet of the first hit past
     /// `ray_epsilon`, skipping the facet `ignore` (re-cast past it), within `limit`.
-    pub fn first_hit(&self, origin: &[f64; 3], direction: &[f64; 3], ignore: i64, limit: f64) -> (f64, i64) {
+    pub fn first_hit(
+        &self,
+        origin: &[f64; 3],
+        direction: &[f64; 3],
+        ignore: i64,
+        limit: f64,
+    ) -> (f64, i64) {
         let eps = self.tolerances.ray_epsilon;
         if limit <= eps {
             return (f64::INFINITY, -1);
         }
-        let (hit_at, facet) = self.intersect(&along(origin, direction, eps), direction, limit - eps);
+        let (hit_at, facet) =
+            self.intersect(&along(origin, direction, eps), direction, limit - eps);
         if facet < 0 {
             return (f64::INFINITY, -1);
         }
@@ -142,7 +153,8 @@ impl Caster {
             if !(start < limit) {
                 break;
             }
-            let (hit_at, facet) = self.intersect(&along(origin, direction, start), direction, limit - start);
+            let (hit_at, facet) =
+                self.intersect(&along(origin, direction, start), direction, limit - start);
             if facet < 0 {
                 break;
             }
@@ -172,7 +184,10 @@ impl Caster {
             origin[2] as f32 + eps32 * direction[2],
         ];
         let tfar = (length - two_eps32).min(UNLIMITED as f32);
-        Some(Segment { ray: Ray::new(start, direction, tfar), length })
+        Some(Segment {
+            ray: Ray::new(start, direction, tfar),
+            length,
+        })
     }
 
     /// Settle an occluded segment from `origin` whose origin lies on facet `own` (-1: none):
@@ -186,7 +201,11 @@ impl Caster {
         let normal = &self.facets.normal32[f];
         let corner = &self.facets.corner32[f];
         let start = &segment.ray.org;
-        let relative = [start[0] - corner[0], start[1] - corner[1], start[2] - corner[2]];
+        let relative = [
+            start[0] - corner[0],
+            start[1] - corner[1],
+            start[2] - corner[2],
+        ];
         let height = dot32(&relative, normal);
         let rising = dot32(&segment.ray.dir, normal) * sign32(height);
         let grazing = self.tolerances.grazing_cosine as f32;
@@ -223,7 +242,12 @@ impl Caster {
     ) {
         clear.clear();
         clear.resize(offsets.len(), true);
-        let PacketScratch { segments, rows, order, counts } = scratch;
+        let PacketScratch {
+            segments,
+            rows,
+            order,
+            counts,
+        } = scratch;
         segments.clear();
         rows.clear();
         for (row, offset) in offsets.iter().enumerate() {

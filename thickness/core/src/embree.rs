@@ -35,7 +35,16 @@ pub struct Ray {
 
 impl Ray {
     pub fn new(org: [f32; 3], dir: [f32; 3], tfar: f32) -> Ray {
-        Ray { org, tnear: 0.0, dir, time: 0.0, tfar, mask: u32::MAX, id: 0, flags: 0 }
+        Ray {
+            org,
+            tnear: 0.0,
+            dir,
+            time: 0.0,
+            tfar,
+            mask: u32::MAX,
+            id: 0,
+            flags: 0,
+        }
     }
 }
 
@@ -130,7 +139,8 @@ struct Api {
     new_scene: unsafe extern "C" fn(Handle) -> Handle,
     set_scene_flags: unsafe extern "C" fn(Handle, c_int),
     new_geometry: unsafe extern "C" fn(Handle, c_int) -> Handle,
-    set_new_geometry_buffer: unsafe extern "C" fn(Handle, c_int, c_uint, c_int, usize, usize) -> *mut c_void,
+    set_new_geometry_buffer:
+        unsafe extern "C" fn(Handle, c_int, c_uint, c_int, usize, usize) -> *mut c_void,
     commit_geometry: unsafe extern "C" fn(Handle),
     attach_geometry: unsafe extern "C" fn(Handle, Handle) -> c_uint,
     release_geometry: unsafe extern "C" fn(Handle),
@@ -182,7 +192,8 @@ pub fn load(path: &str) -> Result<(), String> {
 }
 
 fn api() -> Result<&'static Api, String> {
-    API.get().ok_or_else(|| "Embree is not loaded: call load_embree first".to_string())
+    API.get()
+        .ok_or_else(|| "Embree is not loaded: call load_embree first".to_string())
 }
 
 /// One committed, robust-mode triangle scene on its own device, as embreex builds it
@@ -215,10 +226,20 @@ impl Scene {
             (api.set_scene_flags)(scene, SCENE_FLAG_ROBUST);
             let geometry = (api.new_geometry)(device, GEOMETRY_TYPE_TRIANGLE);
             let vertices = (api.set_new_geometry_buffer)(
-                geometry, BUFFER_TYPE_VERTEX, 0, FORMAT_FLOAT3, 16, 3 * facets,
+                geometry,
+                BUFFER_TYPE_VERTEX,
+                0,
+                FORMAT_FLOAT3,
+                16,
+                3 * facets,
             ) as *mut f32;
             let indices = (api.set_new_geometry_buffer)(
-                geometry, BUFFER_TYPE_INDEX, 0, FORMAT_UINT3, 12, facets,
+                geometry,
+                BUFFER_TYPE_INDEX,
+                0,
+                FORMAT_UINT3,
+                12,
+                facets,
             ) as *mut u32;
             if vertices.is_null() || indices.is_null() {
                 (api.release_geometry)(geometry);
@@ -255,7 +276,10 @@ impl Scene {
 
     #[inline]
     fn intersect_unrecorded(&self, ray: &Ray) -> (u32, f32) {
-        let mut query = RayHit { ray: *ray, hit: Hit::default() };
+        let mut query = RayHit {
+            ray: *ray,
+            hit: Hit::default(),
+        };
         query.hit.geom_id = INVALID_ID;
         query.hit.prim_id = INVALID_ID;
         query.hit.inst_id = INVALID_ID;
@@ -305,7 +329,11 @@ impl Log {
     pub fn rays(&self) -> usize {
         self.intersect.len()
             + self.occluded.len()
-            + self.packets.iter().map(|(valid, _)| valid.0.iter().filter(|&&v| v != 0).count()).sum::<usize>()
+            + self
+                .packets
+                .iter()
+                .map(|(valid, _)| valid.0.iter().filter(|&&v| v != 0).count())
+                .sum::<usize>()
     }
 
     /// Cast every logged ray again, with nothing around the calls.

@@ -24,7 +24,9 @@ const RAYS_PER_ITEM: usize = 4096;
 fn rows3<'a>(array: &'a PyReadonlyArray2<'_, f64>, name: &str) -> PyResult<&'a [[f64; 3]]> {
     let shape = array.as_array().shape().to_vec();
     if shape[1] != 3 {
-        return Err(PyValueError::new_err(format!("{name} must have shape (n, 3), got {shape:?}")));
+        return Err(PyValueError::new_err(format!(
+            "{name} must have shape (n, 3), got {shape:?}"
+        )));
     }
     let flat = array
         .as_slice()
@@ -36,18 +38,31 @@ fn rows3<'a>(array: &'a PyReadonlyArray2<'_, f64>, name: &str) -> PyResult<&'a [
 fn rows3_f32<'a>(array: &'a PyReadonlyArray2<'_, f32>, name: &str) -> PyResult<Vec<[f32; 3]>> {
     let shape = array.as_array().shape().to_vec();
     if shape[1] != 3 {
-        return Err(PyValueError::new_err(format!("{name} must have shape (n, 3), got {shape:?}")));
+        return Err(PyValueError::new_err(format!(
+            "{name} must have shape (n, 3), got {shape:?}"
+        )));
     }
     let view = array.as_array();
-    Ok(view.rows().into_iter().map(|r| [r[0], r[1], r[2]]).collect())
+    Ok(view
+        .rows()
+        .into_iter()
+        .map(|r| [r[0], r[1], r[2]])
+        .collect())
 }
 
-fn slice<'a, T: numpy::Element>(array: &'a PyReadonlyArray1<'_, T>, name: &str, n: usize) -> PyResult<&'a [T]> {
+fn slice<'a, T: numpy::Element>(
+    array: &'a PyReadonlyArray1<'_, T>,
+    name: &str,
+    n: usize,
+) -> PyResult<&'a [T]> {
     let values = array
         .as_slice()
         .map_err(|_| PyValueError::new_err(format!("{name} must be C-contiguous")))?;
     if values.len() != n {
-        return Err(PyValueError::new_err(format!("{name} must hold {n} values, got {}", values.len())));
+        return Err(PyValueError::new_err(format!(
+            "{name} must hold {n} values, got {}",
+            values.len()
+        )));
     }
     Ok(values)
 }
@@ -87,7 +102,8 @@ impl Caster {
             let result = self.pool.install(|| work(&self.core));
             for [rays, occlusion_rays] in self.pool.broadcast(|_| caster::take_ray_counts()) {
                 self.rays.fetch_add(rays, Ordering::Relaxed);
-                self.occlusion_rays.fetch_add(occlusion_rays, Ordering::Relaxed);
+                self.occlusion_rays
+                    .fetch_add(occlusion_rays, Ordering::Relaxed);
             }
             if embree::recording() {
                 // every Embree call runs on the pool's threads
@@ -120,7 +136,9 @@ impl Caster {
             .as_slice()
             .map_err(|_| PyValueError::new_err("corners must be C-contiguous"))?;
         if corners.len() % 9 != 0 {
-            return Err(PyValueError::new_err("corners must hold 9 floats per facet"));
+            return Err(PyValueError::new_err(
+                "corners must hold 9 floats per facet",
+            ));
         }
         let nf = corners.len() / 9;
         let facets = Facets {
@@ -130,8 +148,13 @@ impl Caster {
             corner32: rows3_f32(&corner32, "corner32")?,
             clearance: slice(&clearance, "clearance", nf)?.to_vec(),
         };
-        if facets.plane_normal.len() != nf || facets.normal32.len() != nf || facets.corner32.len() != nf {
-            return Err(PyValueError::new_err("every facet array must have one row per facet"));
+        if facets.plane_normal.len() != nf
+            || facets.normal32.len() != nf
+            || facets.corner32.len() != nf
+        {
+            return Err(PyValueError::new_err(
+                "every facet array must have one row per facet",
+            ));
         }
         let scene = embree::Scene::new(corners).map_err(PyRuntimeError::new_err)?;
         let pool = rayon::ThreadPoolBuilder::new()
@@ -141,9 +164,18 @@ impl Caster {
         let core = CoreCaster {
             scene,
             facets,
-            tolerances: Tolerances { ray_epsilon, grazing_cosine, max_recasts },
+            tolerances: Tolerances {
+                ray_epsilon,
+                grazing_cosine,
+                max_recasts,
+            },
         };
-        Ok(Caster { core, pool, rays: AtomicU64::new(0), occlusion_rays: AtomicU64::new(0) })
+        Ok(Caster {
+            core,
+            pool,
+            rays: AtomicU64::new(0),
+            occlusion_rays: AtomicU64::new(0),
+        })
     }
 
     /// Rays sent to Embree so far (re-casts included), and the occlusion rays among them.
@@ -170,7 +202,9 @@ impl Caster {
         let n = origins.len();
         let directions = rows3(&directions, "directions")?;
         if directions.len() != n {
-            return Err(PyValueError::new_err("origins and directions must have the same length"));
+            return Err(PyValueError::new_err(
+                "origins and directions must have the same length",
+            ));
         }
         let ignore = slice(&ignore, "ignore", n)?;
         let limit = slice(&limit, "limit", n)?;
@@ -190,7 +224,10 @@ impl Caster {
                     }
                 });
         });
-        Ok((PyArray1::from_vec(py, length), PyArray1::from_vec(py, facet)))
+        Ok((
+            PyArray1::from_vec(py, length),
+            PyArray1::from_vec(py, facet),
+        ))
     }
 
     /// The shortest first hit (local length) of each sample's cone of rays, no length limit.
@@ -212,13 +249,21 @@ impl Caster {
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let origins = rows3(&origins, "origins")?;
         let n = origins.len();
-        let frame = [rows3(&normals, "normals")?, rows3(&x, "x")?, rows3(&y, "y")?];
+        let frame = [
+            rows3(&normals, "normals")?,
+            rows3(&x, "x")?,
+            rows3(&y, "y")?,
+        ];
         if frame.iter().any(|rows| rows.len() != n) {
-            return Err(PyValueError::new_err("normals, x and y must have one row per origin"));
+            return Err(PyValueError::new_err(
+                "normals, x and y must have one row per origin",
+            ));
         }
         let rays = lam.as_array().shape()[1];
         if rays == 0 || theta.as_array().shape() != [n, rays] || lam.as_array().shape()[0] != n {
-            return Err(PyValueError::new_err("lam and theta must both have shape (n, rays), rays >= 1"));
+            return Err(PyValueError::new_err(
+                "lam and theta must both have shape (n, rays), rays >= 1",
+            ));
         }
         let contiguous = || PyValueError::new_err("lam and theta must be C-contiguous");
         let lam = lam.as_slice().map_err(|_| contiguous())?;
@@ -227,18 +272,21 @@ impl Caster {
         let mut minimum = vec![0.0; n];
         let per_item = (RAYS_PER_ITEM / rays).max(1);
         self.run(py, |core| {
-            minimum.par_chunks_mut(per_item).enumerate().for_each(|(item, values)| {
-                for (i, value) in values.iter_mut().enumerate() {
-                    let sample = item * per_item + i;
-                    let [normal, x, y] = [frame[0][sample], frame[1][sample], frame[2][sample]];
-                    *value = (sample * rays..(sample + 1) * rays)
-                        .map(|ray| {
-                            let d = cone_direction(&normal, &x, &y, lam[ray], theta[ray]);
-                            core.first_hit(&origins[sample], &d, ignore[sample], 1e30).0
-                        })
-                        .fold(f64::INFINITY, f64::min);
-                }
-            });
+            minimum
+                .par_chunks_mut(per_item)
+                .enumerate()
+                .for_each(|(item, values)| {
+                    for (i, value) in values.iter_mut().enumerate() {
+                        let sample = item * per_item + i;
+                        let [normal, x, y] = [frame[0][sample], frame[1][sample], frame[2][sample]];
+                        *value = (sample * rays..(sample + 1) * rays)
+                            .map(|ray| {
+                                let d = cone_direction(&normal, &x, &y, lam[ray], theta[ray]);
+                                core.first_hit(&origins[sample], &d, ignore[sample], 1e30).0
+                            })
+                            .fold(f64::INFINITY, f64::min);
+                    }
+                });
         });
         Ok(PyArray1::from_vec(py, minimum))
     }
@@ -256,14 +304,20 @@ impl Caster {
         let n = origins.len();
         let offsets = rows3(&offsets, "offsets")?;
         if offsets.len() != n {
-            return Err(PyValueError::new_err("origins and offsets must have the same length"));
+            return Err(PyValueError::new_err(
+                "origins and offsets must have the same length",
+            ));
         }
         let ignore = slice(&ignore, "ignore", n)?;
         let mut clear = vec![false; n];
         self.run(py, |core| {
-            clear.par_iter_mut().enumerate().with_min_len(RAYS_PER_ITEM).for_each(|(i, value)| {
-                *value = core.segment_clear(&origins[i], &offsets[i], ignore[i]);
-            });
+            clear
+                .par_iter_mut()
+                .enumerate()
+                .with_min_len(RAYS_PER_ITEM)
+                .for_each(|(i, value)| {
+                    *value = core.segment_clear(&origins[i], &offsets[i], ignore[i]);
+                });
         });
         Ok(PyArray1::from_vec(py, clear))
     }
@@ -289,7 +343,9 @@ impl Caster {
         let nq = points.len();
         let normals = rows3(&normals, "normals")?;
         if normals.len() != nq {
-            return Err(PyValueError::new_err("queries and normals must have the same length"));
+            return Err(PyValueError::new_err(
+                "queries and normals must have the same length",
+            ));
         }
         let facets = slice(&facets, "facets", nq)?;
         let bound = slice(&bound, "bound", nq)?;
@@ -331,7 +387,9 @@ impl PointTree {
         if points.len() >= u32::MAX as usize {
             return Err(PyValueError::new_err("too many points for one tree"));
         }
-        Ok(PointTree { tree: py.allow_threads(|| point_tree::PointTree::new(points)) })
+        Ok(PointTree {
+            tree: py.allow_threads(|| point_tree::PointTree::new(points)),
+        })
     }
 
     fn __len__(&self) -> usize {
@@ -353,11 +411,16 @@ impl PointTree {
         walk.start(query, first_batch);
         let (mut indices, mut squared) = (Vec::new(), Vec::new());
         while indices.len() < count {
-            let Some(point) = walk.next(&self.tree) else { break };
+            let Some(point) = walk.next(&self.tree) else {
+                break;
+            };
             indices.push(point.index as i64);
             squared.push(point.squared);
         }
-        (PyArray1::from_vec(py, indices), PyArray1::from_vec(py, squared))
+        (
+            PyArray1::from_vec(py, indices),
+            PyArray1::from_vec(py, squared),
+        )
     }
 }
 
@@ -373,8 +436,14 @@ fn set_recording(on: bool) {
 /// Cast every ray logged since `set_recording(True)` again, bare, on a new scene of the
 /// same `corners` and `threads` threads: `(rays, wall seconds)`. The log is emptied.
 #[pyfunction]
-fn replay_recorded(py: Python<'_>, corners: PyReadonlyArray1<'_, f32>, threads: usize) -> PyResult<(usize, f64)> {
-    let corners = corners.as_slice().map_err(|_| PyValueError::new_err("corners must be C-contiguous"))?;
+fn replay_recorded(
+    py: Python<'_>,
+    corners: PyReadonlyArray1<'_, f32>,
+    threads: usize,
+) -> PyResult<(usize, f64)> {
+    let corners = corners
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("corners must be C-contiguous"))?;
     let logs = std::mem::take(&mut *RECORDED.lock().unwrap());
     let scene = embree::Scene::new(corners).map_err(PyRuntimeError::new_err)?;
     let threads = threads.max(1);

@@ -38,7 +38,11 @@ impl PointTree {
         if !points.is_empty() {
             build(points, &mut order, 0, &mut nodes);
         }
-        PointTree { points: order.iter().map(|&i| points[i as usize]).collect(), index: order, nodes }
+        PointTree {
+            points: order.iter().map(|&i| points[i as usize]).collect(),
+            index: order,
+            nodes,
+        }
     }
 
     pub fn len(&self) -> usize {
@@ -64,7 +68,14 @@ fn build(points: &[[f64; 3]], order: &mut [u32], offset: usize, nodes: &mut Vec<
     let (lower, upper) = bounds(points, order);
     let id = nodes.len() as u32;
     let end = offset + order.len();
-    nodes.push(Node { lower, upper, start: offset as u32, end: end as u32, left: 0, right: 0 });
+    nodes.push(Node {
+        lower,
+        upper,
+        start: offset as u32,
+        end: end as u32,
+        left: 0,
+        right: 0,
+    });
     if order.len() <= LEAF_SIZE {
         return id;
     }
@@ -172,11 +183,18 @@ impl Walk {
         }
         let found = self.shell[self.cursor];
         self.cursor += 1;
-        self.last = Some(Lower { key: found.key, index: found.index });
+        self.last = Some(Lower {
+            key: found.key,
+            index: found.index,
+        });
         let p = &tree.points[found.position as usize];
         let q = &self.query;
         let offset = [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
-        Some(Neighbour { index: found.index as usize, offset, squared: f64::from_bits(found.key) })
+        Some(Neighbour {
+            index: found.index as usize,
+            offset,
+            squared: f64::from_bits(found.key),
+        })
     }
 
     /// The exact `batch` nearest points (a k-nearest query), sorted, into `shell`.
@@ -233,7 +251,10 @@ impl Walk {
         self.batch = self.batch.saturating_mul(2);
         while self.pending.len() < wanted && !self.exhausted {
             let lower = match self.covered {
-                Some(key) => Lower { key, index: u32::MAX },
+                Some(key) => Lower {
+                    key,
+                    index: u32::MAX,
+                },
                 None => self.last.unwrap(),
             };
             let upper = self.outer_radius(tree, lower, wanted - self.pending.len());
@@ -269,7 +290,10 @@ impl Walk {
             inner + (extent - inner) * (more as f64 / tree.len() as f64).min(1.0)
         };
         // always outwards
-        outer.max(inner * 1.1).to_bits().max(lower.key.saturating_add(1))
+        outer
+            .max(inner * 1.1)
+            .to_bits()
+            .max(lower.key.saturating_add(1))
     }
 
     /// Push every point with a key after `lower` and at most `upper` into `pending`.
@@ -309,7 +333,13 @@ fn keep_nearest(found: &mut Vec<Found>, count: usize) {
 
 /// Push a node's children on `stack`, the nearer on top (visited first).
 #[inline]
-fn push_children(stack: &mut Vec<(u32, u64)>, tree: &PointTree, left: u32, right: u32, q: &[f64; 3]) {
+fn push_children(
+    stack: &mut Vec<(u32, u64)>,
+    tree: &PointTree,
+    left: u32,
+    right: u32,
+    q: &[f64; 3],
+) {
     let left_distance = box_distance(&tree.nodes[left as usize], q);
     let right_distance = box_distance(&tree.nodes[right as usize], q);
     if left_distance <= right_distance {
@@ -326,7 +356,11 @@ impl PointTree {
     fn found(&self, position: u32, q: &[f64; 3]) -> Found {
         let p = &self.points[position as usize];
         let offset = [p[0] - q[0], p[1] - q[1], p[2] - q[2]];
-        Found { key: squared(&offset).to_bits(), index: self.index[position as usize], position }
+        Found {
+            key: squared(&offset).to_bits(),
+            index: self.index[position as usize],
+            position,
+        }
     }
 }
 

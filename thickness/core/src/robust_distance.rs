@@ -43,7 +43,13 @@ pub fn robust_distance_one(
     d_max_squared: f64,
     scratch: &mut Scratch,
 ) -> (f64, usize) {
-    let Scratch { walk, offsets, squares, clear, packets } = scratch;
+    let Scratch {
+        walk,
+        offsets,
+        squares,
+        clear,
+        packets,
+    } = scratch;
     // the front test drops some candidates: ask for a quarter more than k at first
     walk.start(query.point, k + k / 4 + MIN_BATCH);
     let mut held = None;
