@@ -87,6 +87,17 @@ def environment_log_line(lock=LOCK):
     return f"{LOG_PREFIX}{digest}; python {platform.python_version()}; " + ", ".join(versions)
 
 
+def read_environment_log_line(line):
+    """``(lock_sha256, versions)`` of a line :func:`environment_log_line` wrote, else ``None``.
+
+    ``versions`` is the rest of the line (Python and the key packages), as written.
+    """
+    if not line.startswith(LOG_PREFIX):
+        return None
+    digest, _, versions = line[len(LOG_PREFIX):].strip().partition(";")
+    return digest.strip(), versions.strip()
+
+
 def environment_mismatch(environment):
     """One line saying how the installed packages differ from the lock, or ``None``.
 

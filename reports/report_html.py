@@ -24,9 +24,9 @@ from metrics.paper_reference import (
 from pipeline import atomic_output
 from pipeline.software_environment import (
     LOCK,
-    LOG_PREFIX,
     environment_mismatch,
     normalised_name,
+    read_environment_log_line,
     software_environment,
 )
 from pipeline.workflow_step import run_step
@@ -760,10 +760,11 @@ def _job_locks(logs, digest):
     for log in Path(logs).rglob("*.log"):
         with open(log, errors="replace") as handle:
             first = handle.readline()
-        if first.startswith(LOG_PREFIX):
-            job_lock, _, job_versions = first[len(LOG_PREFIX):].strip().partition(";")
-            locks[job_lock.strip()] = locks.get(job_lock.strip(), 0) + 1
-            versions[job_versions.strip()] = versions.get(job_versions.strip(), 0) + 1
+        read = read_environment_log_line(first)
+        if read is not None:
+            job_lock, job_versions = read
+            locks[job_lock] = locks.get(job_lock, 0) + 1
+            versions[job_versions] = versions.get(job_versions, 0) + 1
     if not locks:
         return "no job log names a lock"
     total = sum(locks.values())

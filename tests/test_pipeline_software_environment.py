@@ -9,6 +9,7 @@ from pipeline.software_environment import (
     LOG_PREFIX,
     environment_log_line,
     environment_mismatch,
+    read_environment_log_line,
     software_environment,
     write_environment,
 )
@@ -61,6 +62,9 @@ def test_the_record_and_the_log_line(tmp_path):
     line = environment_log_line(lock)
     assert line.startswith(LOG_PREFIX + written["lock_sha256"] + "; python ")
     assert f"numpy {NUMPY}" in line and "manifold3d " in line
+    digest, versions = read_environment_log_line(line)
+    assert digest == written["lock_sha256"] and versions.startswith("python ")
+    assert f"numpy {NUMPY}" in versions and read_environment_log_line("done in 1 s") is None
 
 
 def test_the_repository_environment_is_the_lock():
