@@ -4,6 +4,7 @@ import base64
 import datetime
 import html
 import platform
+import re
 from pathlib import Path
 
 import numpy as np
@@ -21,6 +22,7 @@ from metrics.paper_reference import (
     paper_meshes,
     paper_source,
 )
+from metrics.summary_table import BY_CONSTRUCTION, PAPER_KIND, PER_MESH_ACCURACY, RANKING_KIND
 from pipeline import atomic_output
 from pipeline.software_environment import (
     LOCK,
@@ -31,6 +33,7 @@ from pipeline.software_environment import (
 )
 from pipeline.workflow_step import run_step
 from reports.ablation_findings import ablation_findings
+from thickness import estimators
 
 PACKAGES = ("numpy", "scipy", "trimesh", "embreex", "libigl", "pymeshlab", "manifold3d",
             "fast-simplification", "pymaxflow", "pandas", "matplotlib", "snakemake",
@@ -120,6 +123,11 @@ def report_html(figures, tables, config, names, out, configfiles=(), invocation_
     captions = _captions(t, names, families)
     claims = (robustness_claims(t["robustness"], families) if "robustness" in t
               else pd.DataFrame())
+    if len(claims) and (claims["verdict"] == "not measured").all():
+        claims = claims.iloc[0:0]  # a run without sdf or t: the paper's claim is not tested
+    ranking = _ranking_rows(t)
+    for name, sentence in _ranking_captions(ranking, names).items():
+        captions[name] = (captions.get(name, "") + " " + sentence).strip()
     parts = [_HEAD, "<h1>thickness-bench: robust thickness estimation, reproduced</h1>",
              ("<p class='lead'>Every figure and table of the evaluation (Section 5) of "
               "<i>Robust thickness estimation</i>, recomputed by <code>snakemake</code> on "
@@ -127,11 +135,14 @@ def report_html(figures, tables, config, names, out, configfiles=(), invocation_
               "(analytic shapes and public meshes): compare the shape of the results, not the "
               "digits.</p>"), _run_facts(t, config, invocation_started), "<nav>" + " &middot; ".join(
                  ["<a href='#summary'>Summary</a>"]
+                 + (["<a href='#ranking'>Every estimator</a>"] if len(ranking) else [])
                  + (["<a href='#claims'>t against &delta;<sub>SDF</sub></a>"] if len(claims)
                     else [])
                  + [f"<a href='#{n}'>{html.escape(TITLES.get(n, n).split(' - ')[0])}</a>"
                     for n in figures]) + "</nav>",
              "<h2 id='summary'>Summary: the paper's numbers beside ours</h2>", _summary(t)]
+    if len(ranking):
+        parts.append(_ranking_section(ranking))
     if len(claims):
         parts.append(_claims_section(claims))
     for name, path in figures.items():
@@ -171,7 +182,7 @@ def _run_facts(t, config, invocation_started):
         facts.append(f"{len(runtime)} estimate jobs, {runtime['job_seconds'].sum() / 60:.1f} "
                      "min of job time in all")
         for method, rows in runtime.groupby("method", sort=False):
-            facts.append(f"{_LABEL.get(method, method)}: median "
+            facts.append(f"{_label(method)}: median "
                          f"{rows['seconds_per_run'].median():.2f} s per run, "
                          f"max {rows['seconds_per_run'].max():.2f} s")
     facts.append(f"q = {config['q']} seeded runs per estimate")
@@ -192,7 +203,20 @@ def _wall_time(invocation_started):
     return f"{int(seconds // 60)} min {seconds % 60:.0f} s (since {began:%H:%M:%S})"
 
 
+#: How the report names the paper's two estimators; every other by :func:`_label`.
 _LABEL = {"t": "t", "sdf": "&delta;<sub>SDF</sub>"}
+
+
+def _label(method):
+    """A method's name as HTML: the paper's two as always, a registered estimator by its
+    label (matplotlib mathtext: ``$...$`` dropped, ``\\delta`` and ``_{...}`` made HTML),
+    anything else (a variant) by its name."""
+    if method in _LABEL:
+        return _LABEL[method]
+    if method not in estimators.names():
+        return html.escape(str(method))
+    text = html.escape(estimators.label(method).replace("$", "")).replace("\\delta", "&delta;")
+    return re.sub(r"_\{([^}]*)\}", r"<sub>\1</sub>", text)
 
 
 def _text(value):
@@ -214,7 +238,10 @@ def _summary(t):
     if "summary" not in t:
         return ""
     rows = []
-    for quantity, group in t["summary"].groupby("quantity", sort=False):
+    summary = t["summary"]
+    if "kind" in summary:  # the ranking rows have their own section
+        summary = summary[summary["kind"].fillna(PAPER_KIND) == PAPER_KIND]
+    for quantity, group in summary.groupby("quantity", sort=False):
         first = group.iloc[0]
         cells, notes = [], {}
         for method in ("sdf", "t"):
@@ -419,6 +446,163 @@ def _claims_section(claims):
             "the cells; <i>does not hold</i>: the reverse; <i>mixed</i>: otherwise. A family "
             "that is not the paper's says nothing about the paper's meshes.</p>"
             f"<table class='claims small'>{head}{''.join(rows)}</table>")
+
+
+def _ranking_rows(t):
+    """The summary's ranking rows (every estimator on the same cells); empty without any."""
+    summary = t.get("summary")
+    if summary is None or "kind" not in summary:
+        return pd.DataFrame()
+    return summary[summary["kind"] == RANKING_KIND]
+
+
+#: Per-mesh accuracy rankings beyond this many open from a line (the default profile has 83).
+_SHOWN_MESHES = 12
+
+
+def _ranking_section(ranking):
+    """Every estimator compared, from the summary's ranking rows: per family of reference
+    meshes the most stable, per family and accuracy mesh the most accurate, per distortion
+    and family the most robust. One column per estimator, the lowest value in bold, the last
+    column naming it; a deterministic estimator's instability reads "0 (by construction)".
+
+    Parameters
+    ----------
+    ranking : pandas.DataFrame
+        The ``kind`` "ranking" rows of ``summary.csv``.
+
+    Returns
+    -------
+    str
+        The section's HTML.
+    """
+    methods = list(dict.fromkeys(ranking["method"]))
+    sections, per_mesh = {}, []
+    for quantity, group in ranking.groupby("quantity", sort=False):
+        if quantity.startswith(PER_MESH_ACCURACY):
+            per_mesh.append((quantity[len(PER_MESH_ACCURACY):], group))
+            continue
+        heading, _, label = quantity.partition(": ")
+        sections.setdefault(heading, []).append((label, group))
+    width = len(methods) + 2
+    head = ("<tr><th>what, on which meshes</th>" + "".join(
+        f"<th>{_label(m)}</th>" for m in methods) + "<th>lowest</th></tr>")
+    body = []
+    for heading, rows in sections.items():
+        body.append(f"<tr><th colspan={width} class='section'>{html.escape(heading)}</th></tr>")
+        body += [_ranking_row(label, group, methods) for label, group in rows]
+        if heading == "most accurate" and per_mesh:
+            body.append(_per_mesh_rows(per_mesh, methods, width))
+    if per_mesh and "most accurate" not in sections:
+        body.append(_per_mesh_rows(per_mesh, methods, width))
+    labels = ", ".join(_label(m) for m in methods)
+    return ("<h2 id='ranking'>Every estimator on the same meshes: which is the most stable, "
+            "accurate, robust?</h2><p>Beyond the paper, which compares &delta;<sub>SDF</sub> and "
+            f"t only: the {len(methods)} estimators of this run ({labels}), each quantity "
+            "computed over the cells (meshes, or (mesh, level) pairs) where every one of them "
+            "has a value, in percent; lower is better, the lowest in <b>bold</b>. Click a row "
+            "for its meshes and each estimator's rank, wins and floor. A deterministic "
+            "estimator's instability is 0 by construction (the seed changes nothing) and is "
+            "not ranked; an estimator whose jobs did not run on a group of meshes reads "
+            "&ndash; there. From <code>summary.csv</code> (rows of kind "
+            f"<code>{RANKING_KIND}</code>).</p><table class='ranking small'>{head}"
+            f"{''.join(body)}</table>")
+
+
+def _ranking_captions(ranking, names):
+    """Figure -> a sentence giving every estimator's value behind it, lowest first.
+
+    Parameters
+    ----------
+    ranking : pandas.DataFrame
+        The ``kind`` "ranking" rows of ``summary.csv``.
+    names : dict
+        The report's ``names`` (the sphere, the torus, the remeshing distortion).
+
+    Returns
+    -------
+    dict
+        Figure name -> HTML; figures without a ranking behind them are absent.
+    """
+    if not len(ranking):
+        return {}
+    robust = {"fig11_pose": [f"most robust, {d}" for d in pose_distortions()],
+              "fig12_noise": ["most robust, noise"], "fig13_smoothing": ["most robust, smoothing"],
+              "fig14_soup": ["most robust, soup"],
+              "fig15_simplification": ["most robust, simplification"],
+              "fig16_remeshing": [f"most robust, {names.get('remeshing')}"]}
+    meshes = [f"{PER_MESH_ACCURACY}{names[k]}" for k in ("sphere", "torus") if names.get(k)]
+    wanted = {"fig07_sphere_torus": meshes, "fig08_ellipsoids": ["most accurate"],
+              "fig09_instability": ["most stable"], **robust}
+    out = {}
+    for figure, headings in wanted.items():
+        items = []
+        for quantity, group in ranking.groupby("quantity", sort=False):
+            heading, _, label = quantity.partition(": ")
+            if quantity in headings:
+                label = quantity[len(PER_MESH_ACCURACY):]
+            elif heading not in headings or quantity.startswith(PER_MESH_ACCURACY):
+                continue
+            items.append(f"{html.escape(label)}: {_lowest_first(group)}")
+        if items:
+            out[figure] = "Every estimator, on the cells all of them share: " + "; ".join(
+                items) + "."
+    return out
+
+
+def _lowest_first(group):
+    """"t 0.2% (the lowest), libigl SDF 1%, ..." for one ranked quantity; a deterministic
+    estimator's instability as "0 (by construction)", unmeasured ones left out."""
+    group = group.sort_values("rank", na_position="last", kind="stable")
+    parts = []
+    for row in group.to_dict("records"):
+        if row["note"] == BY_CONSTRUCTION:
+            parts.append(f"{_label(row['method'])} 0 (by construction)")
+        elif not pd.isna(row["rank"]):
+            parts.append(f"{_label(row['method'])} {row['ours']:.3g}%"
+                         + (" <b>(the lowest)</b>" if row["rank"] == 1 else ""))
+    return ", ".join(parts) or "not measured"
+
+
+def _ranking_row(label, group, methods):
+    """One ranked quantity as a table row: its label opening on the notes, a cell per method,
+    the winners."""
+    by_method = {r["method"]: r for r in group.to_dict("records")}
+    cells, notes = [], []
+    for method in methods:
+        row = by_method.get(method)
+        if row is None or (pd.isna(row["ours"]) and pd.isna(row["rank"])):
+            cells.append("<td class='ours'>&ndash;</td>")
+        elif row["note"] == BY_CONSTRUCTION:
+            cells.append("<td class='ours'>0 <span class='note'>(by construction)</span></td>")
+        else:
+            number = f"{row['ours']:.3g}%"
+            cells.append(f"<td class='ours'>{f'<b>{number}</b>' if row['rank'] == 1 else number}"
+                         "</td>")
+        if row is not None:
+            notes.append((_label(method), _text(row["note"])))
+    winners = [m for m in methods if m in by_method and by_method[m]["rank"] == 1]
+    more = [("our meshes", _text(group.iloc[0]["our_meshes"]))] + notes
+    return ("<tr>" + _quantity_cell(label, more) + "".join(cells)
+            + f"<td>{', '.join(_label(m) for m in winners) or 'n/a'}</td></tr>")
+
+
+def _per_mesh_rows(per_mesh, methods, width):
+    """The per-mesh accuracy rankings: each estimator's count of meshes where it is the most
+    accurate, then the meshes' rows (behind a click when there are many)."""
+    wins = {m: sum(int(g.loc[g["method"] == m, "rank"].eq(1).any()) for _, g in per_mesh)
+            for m in methods}
+    counts = ("<tr><td class='q'>most accurate on how many of the "
+              f"{len(per_mesh)} accuracy meshes</td>"
+              + "".join(f"<td class='ours'>{wins[m]}</td>" for m in methods)
+              + f"<td>{', '.join(_label(m) for m in methods if wins[m] == max(wins.values()))}"
+              "</td></tr>")
+    rows = "".join(_ranking_row(f"global accuracy on {mesh}", group, methods)
+                   for mesh, group in per_mesh)
+    if len(per_mesh) <= _SHOWN_MESHES:
+        return counts + rows
+    return (counts + f"<tr><td colspan={width}><details><summary>each of the {len(per_mesh)} "
+            f"meshes</summary><table class='small'>{rows}</table></details></td></tr>")
 
 
 def _frame(frame):
@@ -791,7 +975,8 @@ h1{font-size:1.7em;margin-bottom:.2em}h2{margin-top:1.8em;border-bottom:1px soli
 img{max-width:100%;border:1px solid #eee}.caption{color:#333;max-width:1100px}
 table{border-collapse:collapse;font-size:.9em}td,th{border:1px solid #ddd;padding:4px 8px;vertical-align:top}
 th{background:#f3f3f3}.summary td.q{width:460px}.summary td.paper{color:#555;max-width:190px}
-.summary td.ours{white-space:nowrap}.summary summary{cursor:pointer}
+.summary td.ours,.ranking td.ours{white-space:nowrap}
+.ranking th.section{text-align:left;background:#e8eef6}.ranking td.q{width:420px}.summary summary{cursor:pointer}
 .summary details div{font-size:.8em;color:#444;margin-top:.25em}
 .note{font-size:.78em;color:#666;font-weight:normal}.small{font-size:.82em}
 .like{font-size:.72em;color:#1a7f37;white-space:nowrap}.unlike{font-size:.72em;color:#a15c00;white-space:nowrap}

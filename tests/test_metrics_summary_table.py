@@ -5,6 +5,9 @@ hand: analytic meshes, organic meshes standing for the paper's articulated ones,
 (the paper's own mechanical mesh), another mechanical mesh and an unclassified one. Every
 table also holds rows of a named variant (``t_vertex_normals``) with absurd values, and
 ``robustness.csv`` floor rows, so that a number of either leaking into the sdf/t rows shows.
+Two more registered estimators, libigl_sdf (measured on some analytic cells only, as when
+its jobs are skipped elsewhere) and inscribed_sphere (deterministic), enter the ranking
+rows only, with values chosen so that each ranking is known by hand.
 """
 
 import numpy as np
@@ -56,6 +59,21 @@ REMESH = {"sphere": ((0.03, 0.002), (0.05, 0.01)), "fish": ((0.02, 0.0023), (0.0
 SMOOTH = {"fish": ([0.01, 0.02], [0.001, 0.0015]), "u": ([0.2, 0.3], [0.12, 0.2])}
 SOUP = {"blob": ([0.0005, 0.0008], [0.0009, 0.0007])}  # within the floors (0.1%)
 
+#: The ranking's other estimators. libigl_sdf has no row on cigar at s = 0.01%, where t's R is
+#: low: over its own cells t's mean (17%) would beat libigl_sdf's, over the cells all four
+#: share (5) libigl_sdf's is the lowest (17.14% against 20.28%).
+EXTRA_NOISE = {  # (mesh, level) -> (libigl_sdf or None, inscribed_sphere)
+    ("sphere", 0.0001): (0.001, 0.5), ("sphere", 0.001): (0.002, 0.5),
+    ("sphere", 0.01): (0.4, 0.5), ("cigar", 0.0001): (None, 0.5),
+    ("cigar", 0.001): (0.004, 0.5), ("cigar", 0.01): (0.45, 0.5),
+    ("fish", 0.0001): (None, 0.0001), ("fish", 0.001): (None, 0.0001),
+    ("fish", 0.01): (None, 0.0001), ("armadillo", 0.0001): (None, 0.0001),
+    ("armadillo", 0.001): (None, 0.0001), ("armadillo", 0.01): (None, 0.0001),
+}
+#: mesh -> accuracy of (libigl_sdf or None, inscribed_sphere); sdf, t are in write_tables.
+EXTRA_ACCURACY = {"sphere": (0.01, 0.02), "torus": (0.5, 0.005), "cigar": (0.015, 0.3),
+                  "plate": (None, 0.1)}
+
 
 def _rob(mesh, distortion, level, method, value, median=None, local_max=None,
          seeds="independent"):
@@ -96,19 +114,33 @@ def write_tables(path, with_families=True):
     for mesh, (a, b) in FLOORS.items():
         rob += [_rob(mesh, "floor", np.nan, "sdf", a), _rob(mesh, "floor", np.nan, "t", b),
                 _rob(mesh, "floor", np.nan, VARIANT, 7.0)]
+    for (mesh, level), (libigl, inscribed) in EXTRA_NOISE.items():
+        rob.append(_rob(mesh, "noise", level, "inscribed_sphere", inscribed))
+        if libigl is not None:
+            rob.append(_rob(mesh, "noise", level, "libigl_sdf", libigl))
+    rob += [_rob("sphere", "floor", np.nan, "libigl_sdf", 0.004),
+            _rob("cigar", "floor", np.nan, "libigl_sdf", 0.006),
+            _rob("sphere", "floor", np.nan, "inscribed_sphere", 0.0),
+            _rob("cigar", "floor", np.nan, "inscribed_sphere", 0.0)]
     accuracy = []
     for mesh, (a, b) in {"sphere": (0.35, 0.05), "torus": (0.04, 0.01), "cigar": (0.02, 0.1),
                          "plate": (0.5, 0.2)}.items():
-        for method, value in (("sdf", a), ("t", b), (VARIANT, LEAK)):
-            accuracy.append({"mesh": mesh, "distortion": "none", "level": np.nan,
-                             "method": method, "value": value, "left_out": 0, "facets": 100,
-                             "mirror_of": ""})
+        libigl, inscribed = EXTRA_ACCURACY[mesh]
+        for method, value in (("sdf", a), ("t", b), (VARIANT, LEAK), ("libigl_sdf", libigl),
+                              ("inscribed_sphere", inscribed)):
+            if value is not None:
+                accuracy.append({"mesh": mesh, "distortion": "none", "level": np.nan,
+                                 "method": method, "value": value, "left_out": 0,
+                                 "facets": 100, "mirror_of": ""})
     instability = []
     levels = {"analytic": (0.02, 0.002), "organic": (0.03, 0.005), "u": (0.02, 0.021),
               "wingnut": (0.01, 0.01), "blob": (0.01, 0.01)}
     for mesh, kind, family, *_ in MESHES:
         a, b = levels.get(mesh) or levels[family]
-        for method, value in (("sdf", a), ("t", b), (VARIANT, LEAK)):
+        # the deterministic estimator's runs are one run repeated: a measured 0
+        extra = [("inscribed_sphere", 0.0)] + ([("libigl_sdf", 0.001)] if family == "analytic"
+                                                else [])
+        for method, value in (("sdf", a), ("t", b), (VARIANT, LEAK), *extra):
             instability.append({"mesh": mesh, "distortion": "none", "level": np.nan,
                                 "method": method, "value": value, "left_out": 0,
                                 "facets": 100, "q": 4, "mirror_of": ""})
@@ -159,8 +191,12 @@ def summary(tmp_path):
 
 
 def test_no_variant_or_floor_value_leaks_into_the_sdf_and_t_rows(summary):
-    assert set(summary["method"]) == {"sdf", "t"}
-    assert summary["ours"].dropna().max() < 50  # variants are 900%, floors of them 700%
+    paper = summary[summary["kind"] == "paper"]
+    assert set(paper["method"]) == {"sdf", "t"}  # the paper's rows: its two estimators only
+    assert paper["rank"].isna().all()
+    assert set(summary["method"]) == {"sdf", "t", "libigl_sdf", "inscribed_sphere"}
+    assert paper["ours"].dropna().max() < 50  # variants are 900%, floors of them 700%
+    assert summary["ours"].dropna().max() <= 50  # the rankings' largest: s = 1% noise
     assert not summary["note"].fillna("").str.contains("900%|700%").any()
 
 
@@ -319,3 +355,91 @@ def test_a_config_without_the_ellipsoid_grid_writes_empty_grid_rows(tmp_path):
                             meshes=p["meshes"])
     grid = summary[summary["quantity"].str.startswith("ellipsoid grid")]
     assert len(grid) and grid["ours"].isna().all()
+
+
+# The ranking rows: every registered estimator of the tables, on the cells all of them share.
+
+
+def _ranking(summary, quantity):
+    """Method -> (ours, rank, note) of a ranking quantity."""
+    rows = summary[(summary["quantity"] == quantity) & (summary["kind"] == "ranking")]
+    assert len(rows), (quantity, list(summary.loc[summary["kind"] == "ranking", "quantity"]))
+    return {r["method"]: (r["ours"], r["rank"], r["note"]) for r in rows.to_dict("records")}
+
+
+def test_the_most_robust_estimator_per_family_is_ranked_over_the_cells_all_share(summary):
+    analytic = _ranking(summary, "most robust, noise: mean global error R^q over its levels "
+                                 "(analytic)")
+    assert list(analytic) == ["sdf", "t", "libigl_sdf", "inscribed_sphere"]  # registry order
+    expected = {"libigl_sdf": (0.857 / 5, 1), "t": (1.014 / 5, 2), "sdf": (1.14 / 5, 3),
+                "inscribed_sphere": (0.5, 4)}
+    for method, (mean, rank) in expected.items():
+        ours, place, note = analytic[method]
+        assert (ours, place) == (pytest.approx(100 * mean), rank), method
+        assert "over the 5 (mesh, level) cells all of them have" in note
+    assert analytic["libigl_sdf"][2].startswith("the lowest mean R of 4 estimators")
+    assert "the lowest R on 5 of 5" in analytic["libigl_sdf"][2]
+    assert "the lowest R on 0 of 5" in analytic["t"][2]
+    assert "own floor 0.5% (same meshes" in analytic["libigl_sdf"][2]
+    assert "own floor 0 by construction (deterministic)" in analytic["inscribed_sphere"][2]
+    # organic: libigl_sdf has no row there (skipped), the deterministic estimator wins
+    organic = _ranking(summary, "most robust, noise: mean global error R^q over its levels "
+                                "(organic)")
+    assert organic["libigl_sdf"][2] == "not measured" and np.isnan(organic["libigl_sdf"][1])
+    assert [organic[m][1] for m in ("inscribed_sphere", "t", "sdf")] == [1, 2, 3]
+    assert "of 3 estimators" in organic["inscribed_sphere"][2]
+    # a distortion with sdf and t only ranks those two
+    u = _ranking(summary, "most robust, smoothing: mean global error R^q over its levels "
+                          "(U part)")
+    assert (u["t"][1], u["sdf"][1]) == (1, 2)
+    assert np.isnan(u["inscribed_sphere"][1]) and u["inscribed_sphere"][2] == "not measured"
+    assert not summary.loc[summary["kind"] == "ranking", "comparable"].any()
+    assert not summary["quantity"].str.contains("most robust, floor").any()
+
+
+def test_the_most_accurate_estimator_per_mesh_and_over_the_meshes_all_share(summary):
+    ranks = {mesh: {m: v[1] for m, v in _ranking(
+        summary, f"most accurate: global accuracy on {mesh}").items()}
+        for mesh in ("sphere", "torus", "cigar", "plate")}
+    assert ranks["sphere"] == {"sdf": 4, "t": 3, "libigl_sdf": 1, "inscribed_sphere": 2}
+    assert ranks["torus"] == {"sdf": 3, "t": 2, "libigl_sdf": 4, "inscribed_sphere": 1}
+    assert ranks["cigar"] == {"sdf": 2, "t": 3, "libigl_sdf": 1, "inscribed_sphere": 4}
+    assert ranks["plate"]["inscribed_sphere"] == 1 and np.isnan(ranks["plate"]["libigl_sdf"])
+    overall = _ranking(summary, "most accurate: mean global accuracy over 4 analytic meshes "
+                                "(analytic)")  # plate lacks libigl_sdf: 3 meshes shared
+    assert {m: v[1] for m, v in overall.items()} == {"t": 1, "inscribed_sphere": 2, "sdf": 3,
+                                                     "libigl_sdf": 4}
+    assert overall["t"][0] == pytest.approx(100 * 0.16 / 3)
+    assert "over the 3 meshes all of them have" in overall["t"][2]
+
+
+def test_a_deterministic_estimators_instability_is_zero_by_construction_not_ranked(summary):
+    analytic = _ranking(summary, "most stable: mean global instability I^q of the reference "
+                                 "meshes (analytic)")
+    ours, rank, note = analytic["inscribed_sphere"]
+    assert ours == 0 and np.isnan(rank)
+    assert note == "0 by construction: deterministic, the seed changes nothing"
+    assert {m: analytic[m][1] for m in ("libigl_sdf", "t", "sdf")} == {
+        "libigl_sdf": 1, "t": 2, "sdf": 3}
+    assert "of 3 estimators" in analytic["libigl_sdf"][2]  # the deterministic one not counted
+    organic = _ranking(summary, "most stable: mean global instability I^q of the reference "
+                                "meshes (organic)")
+    assert (organic["t"][1], organic["sdf"][1]) == (1, 2)
+
+
+def test_a_run_of_one_estimator_ranks_it_alone(tmp_path):
+    p = write_tables(tmp_path)
+    for name in ("accuracy", "instability", "robustness"):
+        frame = pd.read_csv(p[name])
+        frame[frame["method"] == "t"].to_csv(p[name], index=False)
+    summary = summary_table(p["accuracy"], p["instability"], p["robustness"], p["scaling"],
+                            p["typical"], GRID, "quad_remeshing", tmp_path / "s.csv",
+                            meshes=p["meshes"])
+    ranking = summary[summary["kind"] == "ranking"]
+    assert set(ranking["method"]) == {"t"} and (ranking["rank"] == 1).all()
+    assert ranking["note"].str.startswith("the lowest mean").all()
+    assert "of 1 estimators" in ranking["note"].iloc[0]
+    noise = summary[(summary["kind"] == "paper") & summary["quantity"].str.startswith("noise")]
+    assert set(noise["method"]) == {"sdf", "t"}  # the paper's rows stay, sdf not measured
+    assert noise.loc[noise["method"] == "sdf", "ours"].isna().all()
+    assert noise.loc[noise["method"] == "t", "ours"].notna().all()

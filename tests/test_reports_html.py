@@ -156,7 +156,8 @@ def test_the_summary_cells_hold_the_numbers_and_marks_and_each_row_opens_on_the_
     number = (r"<b>(&ndash;|[-+.e\d]+%?)</b>"
               r"( <span class='(like|unlike)'>(like with like|not comparable)</span>)?")
     summary = pd.read_csv(p["summary"])
-    for r in summary.to_dict("records"):
+    assert not any(q.startswith("most ") for q in rows)  # the rankings have their own section
+    for r in summary[summary["kind"] == "paper"].to_dict("records"):
         details, numbers = rows[r["quantity"]]
         ours = numbers[1 if r["method"] == "sdf" else 3]
         assert re.fullmatch(number, ours), ours  # the number and its mark, nothing else
@@ -200,6 +201,66 @@ def test_the_report_shows_the_claims_and_compares_captions_within_a_family_only(
     assert "not the same meshes" in remesh  # scaling: ours are not the paper's database
     assert "which are not the paper's database" in page
     assert np.isfinite(pd.read_csv(p["summary"])["ours"]).any()
+
+
+def _ranking_table(page):
+    """(section, row label) -> (the method cells' HTML, the "lowest" cell) of the ranking
+    table."""
+    table = page[page.index("<table class='ranking small'>"):]
+    rows, section = {}, None
+    for row in re.findall(r"<tr>(.*?)</tr>", table[:table.index("<h2")]):
+        heading = re.fullmatch(r"<th colspan=\d+ class='section'>(.*)</th>", row)
+        if heading:
+            section = html.unescape(heading[1])
+        if "<th" in row:
+            continue
+        cells = re.findall(r"<td(?: class='[^']*')?>(.*?)</td>", row)
+        opened = re.fullmatch(r"<details><summary>(.*?)</summary>.*</details>", cells[0])
+        rows[section, html.unescape(opened[1] if opened else cells[0])] = cells[1:-1], cells[-1]
+    return rows
+
+
+def test_the_report_names_the_lowest_of_every_estimator_and_zero_by_construction(tmp_path):
+    p = _with_summary(tmp_path)
+    out = tmp_path / "report.html"
+    report_html({}, {"summary": p["summary"]}, {"q": 4}, {}, out)
+    page = out.read_text()
+    head = page[page.index("<table class='ranking small'>"):]
+    head = head[:head.index("</tr>")]
+    assert re.findall(r"<th>(.*?)</th>", head) == [
+        "what, on which meshes", "&delta;<sub>SDF</sub>", "t", "libigl SDF", "inscribed sphere",
+        "lowest"]  # one column per estimator, registry order
+    rows = _ranking_table(page)
+    robust = "mean global error R^q over its levels ({})"
+    cells, lowest = rows["most robust, noise", robust.format("analytic")]
+    assert cells == ["22.8%", "20.3%", "<b>17.1%</b>", "50%"] and lowest == "libigl SDF"
+    cells, lowest = rows["most robust, noise", robust.format("organic")]
+    assert cells[2] == "&ndash;" and lowest == "inscribed sphere"  # libigl_sdf not run there
+    cells, lowest = rows["most stable",
+                         "mean global instability I^q of the reference meshes (analytic)"]
+    assert cells[3] == "0 <span class='note'>(by construction)</span>"
+    assert lowest == "libigl SDF" and cells[2] == "<b>0.1%</b>"
+    cells, lowest = rows["most accurate", "most accurate on how many of the 4 accuracy meshes"]
+    assert cells == ["0", "0", "2", "2"] and lowest == "libigl SDF, inscribed sphere"
+    assert rows["most accurate", "global accuracy on plate"][1] == "inscribed sphere"
+    assert "<a href='#ranking'>Every estimator</a>" in page
+
+
+def test_figure_captions_give_every_estimator_lowest_first(tmp_path):
+    p = _with_summary(tmp_path)
+    figure, ax = plt.subplots()
+    figure.savefig(tmp_path / "blank.png")
+    plt.close(figure)
+    out = tmp_path / "report.html"
+    report_html({n: tmp_path / "blank.png" for n in ("fig09_instability", "fig12_noise")},
+                {"summary": p["summary"]}, {"q": 4}, {}, out)
+    page = out.read_text()
+    noise = page[page.index("<section id='fig12_noise'>"):]
+    noise = noise[:noise.index("</section>")]
+    assert ("analytic): libigl SDF 17.1% <b>(the lowest)</b>, t 20.3%, &delta;<sub>SDF</sub> "
+            "22.8%, inscribed sphere 50%") in noise
+    stable = page[page.index("<section id='fig09_instability'>"):]
+    assert "inscribed sphere 0 (by construction)" in stable[:stable.index("</section>")]
 
 
 def _slug(heading):
