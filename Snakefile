@@ -39,6 +39,7 @@ from pipeline.software_environment import environment_mismatch, lock_sha256, wri
 from pipeline.source_hash import source_hash
 from distortions import names as _distortion_names
 from distortions.plan import POSE_SET, ablation_plan, plan
+from thickness.estimators import names as estimator_names
 
 # What was read of each mesh file (checksum, facets, or why it is refused), so that the
 # processes that plan this DAG again (cluster jobs, reruns) do not read every file again.
@@ -49,7 +50,7 @@ try:
     config.update(expand_collection_names(config, COLLECTIONS))
     MESHES = mesh_catalog(config, ROOT, COLLECTION_MESHES, MESH_FILE_CACHE)
     DISTORTED, SKIPPED = plan(config, MESHES)
-    METHOD_CATALOG = method_catalog(config, ROOT / "config" / "schema.yaml")
+    METHOD_CATALOG = method_catalog(config, ROOT / "config" / "schema.yaml", estimator_names())
     ABLATION_DISTORTED, _ablation_skipped = ablation_plan(config, MESHES)
 except ValueError as error:
     sys.exit(f"config error: {error}")

@@ -38,7 +38,7 @@ properties:
     minItems: 1
     uniqueItems: true
     default: [sdf, t]
-    description: Estimators to run in every experiment; "sdf" is delta_SDF, "t" the robust thickness, any other name a variant of variants.
+    description: 'Estimators to run in every experiment: a registered one (thickness/estimators/: "sdf" is delta_SDF, "t" the robust thickness, "libigl_sdf" libigl''s SDF, "inscribed_sphere" the largest inscribed sphere), or a variant of variants.'
   variants:
     type: object
     description: >
@@ -46,13 +46,13 @@ properties:
       variant runs wherever its name is listed (methods, ablation.variants) exactly as a
       method does, and figures give it a colour and a label of its own.
     default: {}
-    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$", not: {enum: [sdf, t, floor, reference, none]}}
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$", not: {enum: [floor, reference, none]}}
     additionalProperties:
       type: object
       additionalProperties: false
       required: [base]
       properties:
-        base: {enum: [sdf, t], description: The method whose settings (config sdf or t) the variant starts from.}
+        base: {type: string, description: "The registered estimator whose settings (its config block, e.g. sdf or t) the variant starts from."}
         parameters: {type: object, default: {}, description: "Settings of the base method to override, e.g. {normals: vertex}; checked against the base's settings."}
         label: {type: string, description: "Legend label (default: the base's label and the overrides)."}
   robustness_seeds:
@@ -110,6 +110,20 @@ properties:
       vertex_weighting: {enum: [angle, area], default: angle, description: Weighting of the vertex normals when normals is vertex.}
       queries_in_cloud: {type: boolean, default: true, description: "Add the query points to the samples (Section 4.1.1); false is an ablation."}
       bounded_search: {type: boolean, default: true, description: "While a query has seen no point, end its search at max(d_max, l_B) (d_max without an own point) with t NaN; false is the paper's loop literally (README)."}
+  libigl_sdf:
+    type: object
+    description: "Keyword arguments of thickness.libigl_sdf: libigl's shape_diameter_function (a 180-degree cone and a plain mean: no cone angle, outlier rule or smoothing to set)."
+    additionalProperties: false
+    default: {}
+    properties:
+      rays: {type: integer, minimum: 1, default: 30, description: "Directions per facet (the paper's delta_SDF: 30)."}
+  inscribed_sphere:
+    type: object
+    description: "Keyword arguments of thickness.inscribed_sphere: the largest inscribed sphere at each facet centroid (trimesh's max_sphere thickness), deterministic."
+    additionalProperties: false
+    default: {}
+    properties:
+      surface: {enum: [mesh, vertices], default: mesh, description: "What the ball must not cross: the triangles (trimesh's definition) or only the vertices (an ablation)."}
   estimate_threads:
     type: integer
     minimum: 1

@@ -51,15 +51,14 @@ def alternatives(names):
     return "|".join(re.escape(n) for n in names) if names else "(?!x)x"
 
 
-BASE_METHODS = ("sdf", "t")
+def method_catalog(config, schema_path, registered):
+    """Every estimator a (validated) config can run: the registered ones and the named variants.
 
-
-def method_catalog(config, schema_path):
-    """Every estimator a (validated) config can run: the base methods and the named variants.
-
-    A variant is a base method with some of its settings overridden; its parameters are the
-    base's settings (``config[base]``) updated by the variant's, and checked against the
-    base's settings schema, so a wrong key or value names the variant.
+    A registered estimator (``registered``) runs with the config block of
+    its name (``config[name]``, empty when the schema has none). A variant is an estimator
+    with some of its settings overridden; its parameters are the base's block updated by the
+    variant's, checked against the base's block in the schema, so a wrong key or value names
+    the variant.
 
     Parameters
     ----------
@@ -67,33 +66,47 @@ def method_catalog(config, schema_path):
         The merged workflow config, defaults filled in.
     schema_path : str or Path
         ``config/schema.yaml``.
+    registered : sequence of str
+        The registered estimators, :func:`thickness.estimators.names` (this package comes
+        before ``thickness`` in the data flow, so the Snakefile passes them).
 
     Returns
     -------
     dict
-        Name -> ``{"base": "sdf" | "t", "parameters": dict, "label": str or None}``, the base
-        methods first, then the variants in config order.
+        Name -> ``{"base": str, "parameters": dict, "label": str or None}``, the registered
+        estimators first, then the variants in config order.
 
     Raises
     ------
     ValueError
-        Naming the config key: an unknown method, a bad variant parameter.
+        Naming the config key: an unknown method or base, a variant named like an
+        estimator, a bad variant parameter.
     """
+    registered = tuple(registered)
     with open(schema_path) as handle:
         schema = yaml.load(handle, Loader=_LOADER)
-    catalog = {m: {"base": m, "parameters": dict(config[m]), "label": None} for m in BASE_METHODS}
+    catalog = {m: {"base": m, "parameters": dict(config.get(m) or {}), "label": None}
+               for m in registered}
     for name, variant in (config.get("variants") or {}).items():
         base = variant["base"]
-        parameters = {**config[base], **(variant.get("parameters") or {})}
-        validator = jsonschema.Draft202012Validator(schema["properties"][base])
+        if name in registered:
+            raise ValueError(f"config key variants.{name}: {name!r} is an estimator's name; "
+                             "give the variant another name")
+        if base not in registered:
+            raise ValueError(f"config key variants.{name}.base: unknown estimator {base!r}: "
+                             f"choose one of {', '.join(registered)}")
+        parameters = {**(config.get(base) or {}), **(variant.get("parameters") or {})}
+        block = schema["properties"].get(base, {"type": "object", "additionalProperties": False})
+        validator = jsonschema.Draft202012Validator(block)
         error = jsonschema.exceptions.best_match(validator.iter_errors(parameters))
         if error is not None:
-            key = ".".join(str(p) for p in error.absolute_path)
+            key = ".".join(str(p) for p in error.absolute_path) or "(its parameters)"
             raise ValueError(f"config key variants.{name}.parameters.{key}: {error.message}")
         catalog[name] = {"base": base, "parameters": parameters, "label": variant.get("label")}
-    for key, names in (("methods", config.get("methods") or []),
-                       ("ablation.variants", (config.get("ablation") or {}).get("variants", []))):
-        for name in names:
+    for key, names_given in (("methods", config.get("methods") or []),
+                             ("ablation.variants",
+                              (config.get("ablation") or {}).get("variants", []))):
+        for name in names_given:
             if name not in catalog:
                 raise ValueError(f"config key {key}: unknown method {name!r}: choose among "
                                  f"{', '.join(catalog)} (or define it under variants)")

@@ -27,7 +27,8 @@ def dry_run(tmp_path, text, *extra):
     ("variants: {t_x: {base: t, parameters: {normals: vertx}}}\n",
      "key variants.t_x.parameters.normals:"),
     ("variants: {t_x: {base: t, parameters: {rayz: 3}}}\n", "key variants.t_x.parameters"),
-    ("variants: {t: {base: t}}\n", "key variants:"),
+    ("variants: {t: {base: t}}\n", "key variants.t: 't' is an estimator's name"),
+    ("variants: {t_x: {base: tt}}\n", "key variants.t_x.base: unknown estimator 'tt'"),
     ("ablation: {variants: [t_nope]}\n", "key ablation.variants: unknown method 't_nope'"),
     ("ablation: {distortions: {blur: [1]}}\n", "ablation.distortions.blur"),
     ("robustness_seeds: same\n", "key robustness_seeds:"),
@@ -57,20 +58,22 @@ def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
     # the other 36 are mirrored
     assert counts["analytic_mesh"] == 3 + 45
     assert counts["analytic_parts"] == 1
+    # the 4 estimators (delta_SDF, t, libigl's SDF, the inscribed sphere) on every mesh, and
     # the ablation's two variants of t on the sphere, the torus, the 9 cells of the grid's
     # diagonal and the other three benchmark meshes (plate, general, figure)
-    assert counts["estimate_reference"] == 2 * (3 + 45) + 2 * 14
-    # floors of delta_SDF, t and the two variants on the 6 benchmark meshes
-    assert counts["estimate_floor"] == 4 * 6
+    methods = 4
+    assert counts["estimate_reference"] == methods * (3 + 45) + 2 * 14
+    # floors of the estimators and the two variants on the 6 benchmark meshes
+    assert counts["estimate_floor"] == (methods + 2) * 6
     # the variants on 4 ablation levels of 6 meshes, less the sphere's 5% simplification
-    assert counts["estimate_distorted"] == 2 * counts["distort"] + 2 * (4 * 6 - 1)
+    assert counts["estimate_distorted"] == methods * counts["distort"] + 2 * (4 * 6 - 1)
     # Figure 5's four k on the figure
     assert counts["estimate_k_sweep"] == 4
-    # both methods on the 6 benchmark meshes' references, their smoothing (6 levels) and
+    # every method on the 6 benchmark meshes' references, their smoothing (6 levels) and
     # simplification levels (6, less the 3 pruned), the figure's 37 other distortions but
     # its 6 triangle soups (no shared edge to segment along) and its 3% noise of Figure 17
-    assert counts["segment_reference"] == 2 * 6
-    assert counts["segment_distorted"] == 2 * (6 * 6 + 6 * 6 - 3 + (37 - 12 - 6) + 1)
+    assert counts["segment_reference"] == methods * 6
+    assert counts["segment_distorted"] == methods * (6 * 6 + 6 * 6 - 3 + (37 - 12 - 6) + 1)
     # simplification of the sphere (1,740 facets) to 5% and 1%, and of the torus to 1%
     assert "skipping simplification at 0.05 on sphere" in out
     assert "skipping simplification at 0.01 on torus" in out
@@ -92,4 +95,4 @@ def test_the_whole_grid_is_computed_when_mirroring_is_off_or_inexact(tmp_path, g
     assert ("not mirroring the ellipsoid grid" in done.stderr) == note
     counts = {line.split()[0]: int(line.split()[1]) for line in done.stdout.splitlines()
               if len(line.split()) == 2 and line.split()[1].isdigit()}
-    assert counts["estimate_reference"] == 2 * meshes
+    assert counts["estimate_reference"] == 4 * meshes  # the 4 registered estimators

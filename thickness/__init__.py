@@ -1,4 +1,6 @@
-"""The two thickness estimators: delta_SDF (the baseline) and the robust t.
+"""The thickness estimators: delta_SDF (the baseline), the robust t, and the ones users reach for.
+
+Every estimator the benchmark runs is registered in :mod:`thickness.estimators`.
 
 A stage of the data flow
 (pipeline -> meshes -> analytic -> distortions -> thickness -> segmentation -> metrics -> reports);
@@ -6,7 +8,9 @@ it imports only from ``pipeline``, ``meshes`` and
 (in ``python -m thickness.bench``) ``analytic``.
 """
 
+from .inscribed_sphere import inscribed_sphere
+from .libigl_sdf import libigl_sdf
 from .robust import robust
 from .sdf import sdf
 
-__all__ = ["robust", "sdf"]
+__all__ = ["inscribed_sphere", "libigl_sdf", "robust", "sdf"]

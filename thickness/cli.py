@@ -1,4 +1,4 @@
-"""``thickness MESH``: both estimators on any mesh file, from the command line."""
+"""``thickness MESH``: the estimators on any mesh file, from the command line."""
 
 import argparse
 import sys
@@ -11,11 +11,9 @@ from tqdm import tqdm
 from meshes import MeshError, load_mesh
 from pipeline import atomic_output
 
-from .robust import robust
-from .sdf import sdf
+from . import estimators
 from .write_colored_ply import write_colored_ply
 
-METHODS = {"t": robust, "sdf": sdf}
 OUT_SUFFIXES = (".npy", ".csv")
 
 
@@ -23,21 +21,25 @@ def build_parser():
     parser = argparse.ArgumentParser(
         prog="thickness",
         description="Local thickness of a triangle mesh, per facet, as a radius: the robust "
-        "t of the paper and/or the Shape Diameter Function delta_SDF.",
+        "t of the paper, the Shape Diameter Function delta_SDF, or any other estimator of "
+        "the benchmark.",
     )
     parser.add_argument("mesh", type=Path, help="any mesh file trimesh reads (.obj .off .ply .stl ...)")
-    parser.add_argument("--method", choices=["t", "sdf", "both"], default="both",
-                        help="estimator (default: both)")
+    # no argparse choices: a bad name gets the one-line error of every other option
+    parser.add_argument("--method", default="both", metavar="{" + ",".join(estimators.names()) + ",both,all}",
+                        help="an estimator, several separated by commas, both (t and sdf) or "
+                        "all (default: both)")
     parser.add_argument("--seed", type=int, default=0, help="seed of the first run (default 0)")
     parser.add_argument("--runs", type=int, default=1,
                         help="average this many seeded runs (seed, seed+1, ...) and print the "
                         "global instability (default 1)")
     parser.add_argument("--out", type=Path,
-                        help="one value per facet in face order: .npy ((nf,), or (nf, 2) with "
-                        "columns t, sdf for --method both) or .csv (a column per method)")
+                        help="one value per facet in face order: .npy ((nf,), or (nf, m) with "
+                        "a column per method in --method's order, t, sdf for both) or .csv "
+                        "(a column per method)")
     parser.add_argument("--colored", type=Path,
-                        help="PLY coloured by thickness (viridis); with --method both, one file "
-                        "per method named STEM_t.ply and STEM_sdf.ply")
+                        help="PLY coloured by thickness (viridis); with several methods, one "
+                        "file per method named STEM_METHOD.ply (STEM_t.ply, STEM_sdf.ply)")
     parser.add_argument("--threads", type=int, help="ray-casting threads (default: every core)")
     t = parser.add_argument_group("t (robust thickness) parameters, Table 3 defaults")
     t.add_argument("--n-tilde", type=float, default=1e5, help="normalised sampling size (1e5)")
@@ -65,7 +67,28 @@ def build_parser():
     s.add_argument("--sdf-rays", type=int, default=30, help="rays per facet (30)")
     s.add_argument("--sdf-cone-angle", type=float, default=60.0, help="half-opening, degrees (60)")
     s.add_argument("--smoothing-iterations", type=int, default=3, help="bilateral passes (3)")
+    igl = parser.add_argument_group("libigl_sdf parameters")
+    igl.add_argument("--libigl-rays", type=int, default=30, help="directions per facet (30)")
+    sphere = parser.add_argument_group("inscribed_sphere parameters")
+    sphere.add_argument("--sphere-surface", default="mesh", metavar="{mesh,vertices}",
+                        help="what the ball must not cross: the triangles or the vertices (mesh)")
     return parser
+
+
+def _methods(choice):
+    """The estimators ``--method`` names, in its order."""
+    if choice == "both":
+        return ["t", "sdf"]
+    if choice == "all":
+        return list(estimators.names())
+    methods = [m.strip() for m in choice.split(",") if m.strip()]
+    for method in methods:
+        if method not in estimators.names():
+            raise ValueError(f"--method: unknown estimator {method!r}: choose among "
+                             f"{', '.join(estimators.names())}, both or all")
+    if not methods:
+        raise ValueError("--method names no estimator")
+    return list(dict.fromkeys(methods))
 
 
 def main(argv=None):
@@ -81,10 +104,17 @@ def main(argv=None):
 def _run(args):
     if args.runs < 1:
         raise ValueError(f"--runs must be at least 1, got {args.runs}")
+    methods = _methods(args.method)
+    for method in methods:
+        reason = estimators.unavailable(method)
+        if reason is not None:
+            raise ValueError(f"--method {method} cannot run here: {reason}")
     if args.out is not None and args.out.suffix.lower() not in OUT_SUFFIXES:
         raise ValueError(f"--out must end in .npy or .csv, got {args.out.name}")
     if args.colored is not None and args.colored.suffix.lower() != ".ply":
         raise ValueError(f"--colored must end in .ply, got {args.colored.name}")
+    if args.sphere_surface not in ("mesh", "vertices"):
+        raise ValueError(f"--sphere-surface must be 'mesh' or 'vertices', got {args.sphere_surface!r}")
     if args.normals not in ("facet", "vertex"):
         raise ValueError(f"--normals must be 'facet' or 'vertex', got {args.normals!r}")
     if args.vertex_weighting not in ("angle", "area"):
@@ -104,7 +134,6 @@ def _run(args):
     for warning in caught:
         print(f"thickness: warning: {warning.message}", file=sys.stderr)
 
-    methods = ["t", "sdf"] if args.method == "both" else [args.method]
     results = {}
     for method in methods:
         mean, info, instability = _estimate(method, V, F, args)
@@ -133,15 +162,22 @@ def _estimate(method, V, F, args):
             "normals": args.normals, "vertex_weighting": args.vertex_weighting,
             "queries_in_cloud": args.queries_in_cloud, "bounded_search": args.bounded_search,
         }
-    else:
+    elif method == "sdf":
         parameters = {
             "rays": args.sdf_rays, "cone_angle": args.sdf_cone_angle,
             "smoothing_iterations": args.smoothing_iterations,
         }
+    elif method == "libigl_sdf":
+        parameters = {"rays": args.libigl_rays}
+    elif method == "inscribed_sphere":
+        parameters = {"surface": args.sphere_surface}
+    else:  # an estimator registered without command-line settings: its defaults
+        parameters = {}
+    estimate = estimators.estimator(method).estimate
     runs, infos = [], []
     seeds = range(args.seed, args.seed + args.runs)
     for seed in tqdm(seeds, desc=f"{method}: runs", unit="run", disable=args.runs == 1):
-        values, info = METHODS[method](V, F, seed=seed, return_info=True, **parameters)
+        values, info = estimate(V, F, seed=seed, return_info=True, **parameters)
         runs.append(values)
         infos.append(info)
     runs = np.array(runs)
@@ -165,7 +201,7 @@ def _summary(method, nf, info, values, instability, runs):
     else:
         spread = "no finite value"
     parts = [f"{method}: {nf} facets"]
-    if method == "t":
+    if info.get("k") is not None:
         parts.append(f"n={info['n']} k={info['k']}")
     parts.append(f"{info['rays']} rays  {info['seconds']:.2f} s")
     if runs > 1:

@@ -2,6 +2,8 @@
 # (Functions and lists only; the rules are in rules.smk.) Only COMPUTED meshes have runs: a
 # mirrored ellipsoid-grid cell's table rows read its twin's.
 
+from thickness.estimators import holds_reference_settings
+
 #: The distortion whose runs measure equivariance (t(aS) = a t(S) with the same seed), so its
 #: runs always share the reference's seeds.
 SCALING = "scaling"
@@ -31,7 +33,8 @@ def distorted_first_seed(wildcards):
 
 
 def held_ratio_input(wildcards):
-    """t (and its variants) on a distorted mesh read k/n from the reference's info (Section 5.3)."""
-    if METHOD_CATALOG[wildcards.method]["base"] != "t":
+    """An estimator with held settings (t and its variants: k/n, Section 5.3) reads them from
+    the reference's info on a distorted mesh."""
+    if not holds_reference_settings(METHOD_CATALOG[wildcards.method]["base"]):
         return {}
     return {"reference_info": f"results/runs/{wildcards.mesh}/reference/{wildcards.method}.json"}

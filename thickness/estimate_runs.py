@@ -8,9 +8,7 @@ import numpy as np
 from meshes.read_ply import read_ply
 from pipeline import atomic_output
 from pipeline.workflow_step import run_step
-from thickness import robust, sdf
-
-ESTIMATORS = {"sdf": sdf, "t": robust}
+from thickness import estimators
 
 
 def estimate_runs(mesh, runs_out, info_out, *, method, q, parameters, first_seed=0,
@@ -23,10 +21,13 @@ def estimate_runs(mesh, runs_out, info_out, *, method, q, parameters, first_seed
     runs_out : str or Path
         ``.npy`` of shape ``(q, nf)``, float64, NaN where a facet has no estimate.
     info_out : str or Path
-        JSON: ``method, name, facets, q, seeds, parameters, n, k, k_over_n`` (t), ``rays``
-        and ``seconds`` per run, and the estimator's counts (one per run).
-    method : {"sdf", "t"}
-        The estimator (a variant's base method).
+        JSON: ``method, name, facets, q, seeds, parameters, n, k, k_over_n`` (t),
+        ``held`` (the settings taken from the reference), ``deterministic``, ``rays`` and
+        ``seconds`` per run, and the estimator's counts (one per run). A deterministic
+        estimator runs once and its values fill every run: its rays and seconds are the
+        one run's, repeated.
+    method : str
+        A registered estimator (:func:`thickness.estimators.names`; a variant's base method).
     q : int
     parameters : dict
         Keyword arguments of the estimator (Table 3 settings from the config, with a
@@ -35,8 +36,9 @@ def estimate_runs(mesh, runs_out, info_out, *, method, q, parameters, first_seed
         Seed of the first run: 0 for a reference mesh, ``q`` for the runs of a distorted
         mesh that must be independent of the reference's (the robustness protocol).
     reference_info : str or Path, optional
-        Info JSON of the undistorted mesh's t runs: ``k / n`` is held at its value
-        (``k_over_n=``), as the distortion benchmarks require (Section 5.3).
+        Info JSON of the undistorted mesh's runs of the same method, for an estimator with
+        ``held_settings`` (t holds ``k / n`` at its value, as the distortion benchmarks
+        require, Section 5.3).
     name : str, optional
         The method's name in the workflow (a variant's name; default ``method``).
 
@@ -44,37 +46,48 @@ def estimate_runs(mesh, runs_out, info_out, *, method, q, parameters, first_seed
     -------
     (q, nf) float64
     """
-    if method not in ESTIMATORS:
-        raise ValueError(f"unknown method {method!r}: choose one of {', '.join(ESTIMATORS)}")
+    module = estimators.estimator(method)
+    reason = estimators.unavailable(method)
+    if reason is not None:
+        raise RuntimeError(f"{method} cannot run here: {reason}")
     V, F = read_ply(mesh)
     parameters = dict(parameters)
-    held = None
-    if reference_info is not None and method == "t":
+    held = {}
+    if reference_info is not None and estimators.holds_reference_settings(method):
         with open(reference_info) as handle:
-            reference = json.load(handle)
-        held = reference["k"] / reference["n"]
-        parameters["k_over_n"] = held
+            held = estimators.held_settings(method, json.load(handle))
+        parameters.update(held)
     seeds = list(range(int(first_seed), int(first_seed) + q))
     runs = np.empty((q, len(F)), dtype=np.float64)
     infos = []
     began = time.perf_counter()
+    deterministic = estimators.deterministic(method)
     for run, seed in enumerate(seeds):
-        values, info = ESTIMATORS[method](V, F, seed=seed, return_info=True, **parameters)
+        if deterministic and run > 0:  # every seed gives the first run's values
+            runs[run] = runs[0]
+            infos.append(infos[0])
+            continue
+        values, info = module.estimate(V, F, seed=seed, return_info=True, **parameters)
+        values = np.asarray(values, dtype=np.float64)
         if values.shape != (len(F),):
             raise ValueError(f"{method} returned shape {values.shape} for {len(F)} facets")
         runs[run] = values
         infos.append(info)
         print(f"{method} seed {seed}: {info['seconds']:.2f} s, {info['rays']} rays, "
-              f"{int(np.isnan(values).sum())} facets without a value")
+              f"{int(np.isnan(values).sum())} facets without a value"
+              + (f" (deterministic: the same for seeds {seeds[1]}..{seeds[-1]})"
+                 if deterministic and q > 1 else ""))
     if np.isnan(runs).all():
         raise ValueError(f"{method} gave no value on any facet of {mesh}")
     summary = {
         "method": method, "name": name or method, "mesh": str(mesh), "facets": len(F),
         "q": int(q), "seeds": seeds, "parameters": parameters,
-        "n": infos[0]["n"], "k": infos[0]["k"],
-        "k_over_n": held if held is not None else (
-            infos[0]["k"] / infos[0]["n"] if infos[0]["k"] is not None else None),
-        "k_over_n_held": held is not None,
+        "n": infos[0].get("n"), "k": infos[0].get("k"),
+        "k_over_n": held.get("k_over_n", (
+            infos[0]["k"] / infos[0]["n"] if infos[0].get("k") is not None else None)),
+        "k_over_n_held": "k_over_n" in held,
+        "held": held,
+        "deterministic": deterministic,
         "rays": [int(i["rays"]) for i in infos],
         "seconds": [float(i["seconds"]) for i in infos],
         "seconds_job": time.perf_counter() - began,

@@ -23,3 +23,16 @@ GRAZING_COSINE = 1e-3
 #: facet, so it is not cast again to skip it. A quarter of the offset at which rays start:
 #: rounding moves a start by at most about a twentieth of it in local coordinates.
 OWN_PLANE_CLEARANCE = 0.25
+
+#: The inscribed sphere (``thickness.inscribed_sphere``) stops shrinking once its radius moves
+#: by less than ``SPHERE_CONVERGENCE * b`` in a round (trimesh's ``max_tangent_sphere`` default).
+SPHERE_CONVERGENCE = 1e-6
+
+#: ... or once the surface point nearest its centre is no nearer than its radius, within
+#: ``SPHERE_TOUCH * b``: then it touches the surface at its own point and nowhere closer.
+#: trimesh's ``tol.planar`` (1e-5, a length there), made relative: with 1e-9 instead the
+#: spheres shrink further, by up to 0.17% of b on the 1,740-facet unit sphere.
+SPHERE_TOUCH = 1e-5
+
+#: Rounds of shrinking at most (trimesh's ``max_iter``).
+SPHERE_MAX_ROUNDS = 100

@@ -1,0 +1,102 @@
+"""Adding an estimator is one module and one line of registry: every experiment picks it up."""
+
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+TOY = '''"""A toy estimator for the workflow test: a tenth of the bounding-box diagonal everywhere."""
+
+import time
+
+import numpy as np
+
+LABEL = "toy"
+DETERMINISTIC = True
+
+
+def estimate(V, F, *, seed=0, return_info=False, scale=0.1):
+    began = time.perf_counter()
+    V = np.asarray(V, dtype=np.float64)
+    values = np.full(len(F), scale * np.linalg.norm(np.ptp(V, axis=0)))
+    info = {"n": None, "k": None, "rays": 0, "seconds": time.perf_counter() - began}
+    return (values, info) if return_info else values
+'''
+#: Every distortion of the smoke profile but noise switched off, to keep the run short.
+CONFIG = """methods: [sdf, toy]
+ablation: {variants: []}
+benchmark_meshes: [sphere]
+distortions:
+  noise: {levels: [0.01]}
+  smoothing: {levels: []}
+  soup: {levels: []}
+  simplification: {levels: []}
+  remeshing: {levels: []}
+  quad_remeshing: {levels: []}
+  scaling: {levels: []}
+  rigid: {levels: []}
+  pose: {levels: []}
+  skeletal_pose: {levels: []}
+"""
+
+
+@pytest.fixture(scope="module")
+def toy_copy(tmp_path_factory):
+    copy = tmp_path_factory.mktemp("toy_estimator") / "repo"
+    copy.mkdir()
+    for name in ("Snakefile", "config", "pipeline", "meshes", "analytic", "distortions",
+                 "thickness", "segmentation", "metrics", "reports", "uv.lock"):
+        source = REPO / name
+        if source.is_dir():
+            shutil.copytree(source, copy / name, ignore=shutil.ignore_patterns("__pycache__"))
+        else:
+            shutil.copy(source, copy / name)
+    (copy / "thickness" / "estimators" / "toy.py").write_text(TOY)
+    init = copy / "thickness" / "estimators" / "__init__.py"
+    text = init.read_text()
+    assert '    "inscribed_sphere",\n' in text
+    init.write_text(text.replace('    "inscribed_sphere",\n', '    "inscribed_sphere",\n    "toy",\n'))
+    (copy / "config" / "toy.yaml").write_text(CONFIG)
+    return copy
+
+
+def _snakemake(copy, *arguments):
+    environment = dict(os.environ, PYTHONPATH=str(copy))
+    return subprocess.run(
+        [sys.executable, "-m", "snakemake", "-s", str(copy / "Snakefile"), "--directory",
+         str(copy), "--configfile", str(copy / "config" / "smoke.yaml"),
+         str(copy / "config" / "toy.yaml"), *arguments],
+        capture_output=True, text=True, env=environment, cwd=copy, check=False)
+
+
+def test_a_toy_estimator_appears_in_the_dry_run(toy_copy):
+    done = _snakemake(toy_copy, "-n")
+    assert done.returncode == 0, done.stderr[-3000:]
+    out = done.stdout + done.stderr
+    for run in ("results/runs/sphere/reference/toy.npy", "results/runs/torus/reference/toy.npy",
+                "results/runs/sphere/noise/0.01/toy.npy", "results/runs/sphere/floor/toy.npy",
+                "results/segments/sphere/reference/toy.npy"):
+        assert run in out
+    # no rule was edited: the copy's rules are the repository's
+    for rules in ("thickness/rules.smk", "metrics/rules.smk", "reports/rules.smk", "Snakefile"):
+        assert (toy_copy / rules).read_text() == (REPO / rules).read_text()
+
+
+def test_a_toy_estimator_has_its_rows_in_the_tables(toy_copy):
+    tables = ["results/tables/accuracy.csv", "results/tables/instability.csv",
+              "results/tables/robustness.csv"]
+    done = _snakemake(toy_copy, "--cores", "2", *tables)
+    assert done.returncode == 0, done.stderr[-3000:]
+    accuracy = pd.read_csv(toy_copy / tables[0])
+    toy = accuracy[(accuracy["method"] == "toy") & (accuracy["mesh"] == "sphere")]
+    # a tenth of the sphere's diagonal (2 sqrt(3)) against its radius 1: 65% too small
+    assert toy["value"].iloc[0] == pytest.approx(1 - 0.2 * 3**0.5, abs=0.02)
+    instability = pd.read_csv(toy_copy / tables[1])
+    assert (instability.loc[instability["method"] == "toy", "value"] == 0).all()
+    robustness = pd.read_csv(toy_copy / tables[2])
+    assert {"sdf", "toy"} <= set(robustness["method"])

@@ -1,0 +1,101 @@
+"""The estimators of the benchmark: one module each, registered by name in ``_NAMES``.
+
+Every estimator is a module of this package with
+
+- ``estimate(V, F, *, seed=0, return_info=False, **settings)``: a ``(nf,)`` float64 array of
+  thickness radii per facet (NaN where the estimator gives a facet no value) and, with
+  ``return_info``, a dict with at least ``seconds`` (wall time) and ``rays`` (rays cast, 0 if
+  none), and ``n`` and ``k`` (None unless the estimator has a point cloud and a neighbour
+  count); its ``settings`` are the config block of the same name (``config/schema.yaml``);
+- ``LABEL``: its name in legends and tables (matplotlib mathtext allowed);
+- ``DETERMINISTIC``: True when the seed changes nothing, so its instability is 0 by
+  construction (the figures and the report say so instead of plotting zeros);
+- optionally ``held_settings(reference_info) -> dict``: settings that a distorted mesh's runs
+  take from the info of the reference mesh's runs (t holds k/n, Section 5.3);
+- optionally ``unavailable() -> str or None``: why the estimator cannot run on this machine
+  (a library that is not installed), in one line; its jobs then write that reason instead of
+  values, and the tables list them in ``skipped.csv``.
+
+Registering one is adding its module name to ``_NAMES``. Modules import their heavy
+libraries inside ``estimate``: every process that plans the DAG imports this registry.
+"""
+
+import importlib
+
+_NAMES = (
+    "sdf",
+    "t",
+    "libigl_sdf",
+    "inscribed_sphere",
+)
+
+
+def names():
+    """Names of the registered estimators, in registry order.
+
+    Returns
+    -------
+    tuple of str
+    """
+    return _NAMES
+
+
+def estimator(name):
+    """The module of estimator ``name``.
+
+    Parameters
+    ----------
+    name : str
+
+    Returns
+    -------
+    module
+        With ``estimate``, ``LABEL``, ``DETERMINISTIC`` (see the package's docstring).
+
+    Raises
+    ------
+    ValueError
+        ``name`` is not registered.
+    """
+    if name not in _NAMES:
+        raise ValueError(f"unknown estimator {name!r}: choose one of {', '.join(_NAMES)}")
+    return importlib.import_module(f"{__name__}.{name}")
+
+
+def label(name):
+    """The legend label of estimator ``name`` (its ``LABEL``)."""
+    return estimator(name).LABEL
+
+
+def deterministic(name):
+    """Whether estimator ``name`` gives the same values for every seed (its ``DETERMINISTIC``)."""
+    return bool(estimator(name).DETERMINISTIC)
+
+
+def holds_reference_settings(name):
+    """Whether a distorted mesh's runs of estimator ``name`` read the reference's run info."""
+    return hasattr(estimator(name), "held_settings")
+
+
+def held_settings(name, reference_info):
+    """Settings a distorted mesh's runs of ``name`` take from the reference's runs.
+
+    Parameters
+    ----------
+    name : str
+    reference_info : dict
+        The info JSON of the reference mesh's runs (:func:`thickness.estimate_runs`).
+
+    Returns
+    -------
+    dict
+        Empty for an estimator without ``held_settings``.
+    """
+    module = estimator(name)
+    return module.held_settings(reference_info) if hasattr(module, "held_settings") else {}
+
+
+def unavailable(name):
+    """Why estimator ``name`` cannot run here, in one line, or None when it can."""
+    module = estimator(name)
+    return module.unavailable() if hasattr(module, "unavailable") else None

@@ -1,0 +1,25 @@
+"""t, the robust thickness of the paper: SPEC sections 5-6 (:func:`thickness.robust`)."""
+
+from thickness.robust import robust as estimate
+
+LABEL = r"$t$ (robust)"
+DETERMINISTIC = False
+
+
+def held_settings(reference_info):
+    """k / n of the reference mesh's runs, held on its distorted versions (Section 5.3).
+
+    Parameters
+    ----------
+    reference_info : dict
+        With ``k`` and ``n`` of the reference runs.
+
+    Returns
+    -------
+    dict
+        ``{"k_over_n": k / n}``.
+    """
+    return {"k_over_n": reference_info["k"] / reference_info["n"]}
+
+
+__all__ = ["estimate", "held_settings"]
