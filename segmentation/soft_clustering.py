@@ -1,5 +1,7 @@
 """Soft clustering of per-facet values: a 1-D Gaussian mixture fitted as CGAL fits it."""
 
+import numbers
+
 import numpy as np
 
 #: CGAL_DEFAULT_MAXIMUM_ITERATION, of k-means and of EM alike.
@@ -8,6 +10,8 @@ MAXIMUM_ITERATIONS = 10
 THRESHOLD = 1e-3
 #: Smallest deviation of a component (CGAL has none; see below).
 DEVIATION_FLOOR = 1e-3
+#: CGAL_DEFAULT_SEED: the seed of CGAL's k-means++ generator (``seed=0`` here).
+CGAL_SEED = 1340818006
 
 
 def soft_clustering(x, clusters=5, *, seed=0):
@@ -20,10 +24,14 @@ def soft_clustering(x, clusters=5, *, seed=0):
     iterations, stopping when the log-likelihood (CGAL's, without the ``sqrt(2 pi)`` of the
     density) gains less than ``1e-3 |L|``. Components are sorted by mean.
 
+    The k-means++ draws are CGAL's own, bit for bit: its generator (``CGAL::Random``, Boost's
+    ``rand48``) with its fixed seed 1340818006 at ``seed=0``, ``1340818006 + seed`` otherwise,
+    drawn as CGAL's ``Selector::plus_plus_initialization`` draws. Measured against CGAL 5.5.1
+    (the tool's ``stages`` command) on CGAL's own SDF values of fish.obj: the same k-means
+    centres, probabilities within 1e-13.
+
     Differences from CGAL, all where CGAL would assert or divide by zero:
 
-    - CGAL draws from its own generator with a fixed seed; this draws the k-means++ seeding
-      from ``numpy.random.default_rng(seed)``.
     - With fewer distinct values than ``clusters`` (where CGAL's k-means++ asserts), the number
       of components is the number of distinct values.
     - A component's deviation is at least ``1e-3`` of the unit range of ``x`` (CGAL treats a
@@ -37,7 +45,8 @@ def soft_clustering(x, clusters=5, *, seed=0):
         Finite values, in [0, 1] as :func:`log_normalize` gives them.
     clusters : int
         At least 1.
-    seed : int or numpy.random.Generator
+    seed : int
+        0 for CGAL's draws; another integer shifts CGAL's seed.
 
     Returns
     -------
@@ -51,7 +60,9 @@ def soft_clustering(x, clusters=5, *, seed=0):
         raise ValueError("x must be a non-empty (n,) array of finite values")
     if isinstance(clusters, bool) or not isinstance(clusters, (int, np.integer)) or clusters < 1:
         raise ValueError(f"clusters must be an integer >= 1, got {clusters!r}")
-    rng = np.random.default_rng(seed)
+    if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
+        raise ValueError(f"seed must be an integer >= 0 (0: CGAL's own draws), got {seed!r}")
+    rng = _CgalRandom(CGAL_SEED + int(seed))
     k = min(int(clusters), len(np.unique(x)))
 
     means = _k_means(x, _k_means_plus_plus(x, k, rng))
@@ -78,17 +89,53 @@ def soft_clustering(x, clusters=5, *, seed=0):
 
 
 def _k_means_plus_plus(x, k, rng):
-    # CGAL's Selector::plus_plus_initialization: the next centre is drawn with probability
-    # proportional to the squared distance to the closest centre so far (std::upper_bound on
-    # the running sum), so a value already chosen (distance 0) is never drawn again
-    centres = [x[rng.integers(len(x))]]
-    closest = np.full(len(x), np.inf)
+    # CGAL's Selector::plus_plus_initialization: the first centre is a uniform index, each next
+    # one is drawn with probability proportional to the squared distance to the closest centre
+    # so far (std::upper_bound on the running sum, so a value already chosen, at distance 0,
+    # is never drawn again)
+    centres = [x[rng.index(len(x))]]
+    closest = np.full(len(x), np.finfo(np.float64).max)
     for _ in range(1, k):
-        closest = np.minimum(closest, (x - centres[-1]) ** 2)
-        cumulative = np.cumsum(closest)
-        pick = rng.uniform(0.0, cumulative[-1])
+        closest = np.minimum(closest, (centres[-1] - x) ** 2)
+        cumulative = np.cumsum(closest)  # sequential, as CGAL's running sum
+        pick = rng.real(cumulative[-1])
         centres.append(x[min(np.searchsorted(cumulative, pick, side="right"), len(x) - 1)])
     return np.array(centres)
+
+
+class _CgalRandom:
+    """``CGAL::Random(seed)`` as CGAL 5.5's k-means draws from it, bit for bit.
+
+    CGAL's generator is Boost's ``rand48`` (the 48-bit linear congruential generator of
+    ``drand48``, 31-bit outputs), seeded with ``(seed << 16) | 0x330e``; its constructor
+    draws once (``get_int(0, 1 << 15)``). ``index(n)`` is ``random(n)`` (Boost's
+    ``uniform_int`` on ``[0, n - 1]``: buckets of ``2^31 // n`` outputs, rejecting the
+    remainder) and ``real(high)`` is ``get_double(0, high)`` (Boost's ``uniform_real``:
+    ``output / 2^31 * high``, redrawn if it reaches ``high``).
+    """
+
+    _A, _C, _MASK = 0x5DEECE66D, 0xB, (1 << 48) - 1
+
+    def __init__(self, seed):
+        self._x = ((int(seed) & 0xFFFFFFFF) << 16 | 0x330E) & self._MASK
+        self.index(1 << 15)
+
+    def _next(self):
+        self._x = (self._A * self._x + self._C) & self._MASK
+        return self._x >> 17
+
+    def index(self, n):
+        bucket = (1 << 31) // n
+        while True:
+            drawn = self._next() // bucket
+            if drawn < n:
+                return drawn
+
+    def real(self, high):
+        while True:
+            drawn = self._next() / float(1 << 31) * high
+            if drawn < high:
+                return drawn
 
 
 def _k_means(x, centres):
