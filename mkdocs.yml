@@ -77,6 +77,7 @@ nav:
       - Real meshes and their pitfalls: real-meshes.md
       - Distortions: distortions.md
       - Segmentation: segmentation.md
+      - CGAL as the reference: cgal.md
       - Metrics, seeds, floors, ablation: metrics.md
       - The articulated figure: articulated-figure.md
   - Results: results.md
