@@ -39,7 +39,7 @@ from pipeline.software_environment import environment_mismatch, lock_sha256, wri
 from pipeline.source_hash import source_hash
 from distortions import names as _distortion_names
 from distortions.plan import POSE_SET, ablation_plan, plan
-from thickness.estimators import names as estimator_names
+from thickness.estimators import names as estimator_names, unavailable as estimator_unavailable
 
 # What was read of each mesh file (checksum, facets, or why it is refused), so that the
 # processes that plan this DAG again (cluster jobs, reruns) do not read every file again.
@@ -61,6 +61,13 @@ for _skip in SKIPPED:
 for _skip in SKIPPED_FILES:
     print(f"skipping mesh {_skip['mesh']}: {_skip['reason']}", file=sys.stderr)
 SKIPPED = SKIPPED_FILES + SKIPPED
+# An estimator that cannot run on this machine (CGAL not built) is left out, with its reason.
+for _method in [m for m in config["methods"] if estimator_unavailable(METHOD_CATALOG[m]["base"])]:
+    _reason = estimator_unavailable(METHOD_CATALOG[_method]["base"])
+    print(f"skipping method {_method}: {_reason}", file=sys.stderr)
+    SKIPPED.append({"mesh": "", "distortion": "", "level": "", "method": _method,
+                    "reason": f"{_method} cannot run here: {_reason}"})
+    config["methods"].remove(_method)
 
 # Mirrored ellipsoid-grid cells (mirror_of = their computed twin) have no mesh file and no
 # runs of their own: every job is for a COMPUTED mesh, the tables fill the mirrored rows.

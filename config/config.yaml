@@ -1,7 +1,7 @@
 # Paper-scale benchmark (Section 5 of the paper, SPEC sections 7-9). Every key is described
 # in config/schema.yaml. Run: snakemake --cores 2
 q: 4
-methods: [sdf, t, libigl_sdf, inscribed_sphere]
+methods: [sdf, t, libigl_sdf, inscribed_sphere, cgal_sdf]
 sdf: {rays: 30, cone_angle: 60.0, smoothing_iterations: 3}
 t: {n_tilde: 100000, m: 72, rays: 5, cone_angle: 25.0, step: 2.0, tau: 0.8, iterations: 10, d_max: 0.2}
 estimate_threads: 1

@@ -38,7 +38,7 @@ properties:
     minItems: 1
     uniqueItems: true
     default: [sdf, t]
-    description: 'Estimators to run in every experiment: a registered one (thickness/estimators/: "sdf" is delta_SDF, "t" the robust thickness, "libigl_sdf" libigl''s SDF, "inscribed_sphere" the largest inscribed sphere), or a variant of variants.'
+    description: 'Estimators to run in every experiment: a registered one (thickness/estimators/: "sdf" is delta_SDF, "t" the robust thickness, "libigl_sdf" libigl''s SDF, "inscribed_sphere" the largest inscribed sphere, "cgal_sdf" CGAL''s SDF), or a variant of variants.'
   variants:
     type: object
     description: >
@@ -124,6 +124,15 @@ properties:
     default: {}
     properties:
       surface: {enum: [mesh, vertices], default: mesh, description: "What the ball must not cross: the triangles (trimesh's definition) or only the vertices (an ablation)."}
+  cgal_sdf:
+    type: object
+    description: "Keyword arguments of thickness.cgal_sdf: CGAL's sdf_values, deterministic (a fixed ray pattern); needs CGAL's headers at install time (docs/cgal.md), else the method is left out with a skipped.csv row."
+    additionalProperties: false
+    default: {}
+    properties:
+      rays: {type: integer, minimum: 1, default: 25, description: "Rays per facet (CGAL's number_of_rays)."}
+      cone_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 180, default: 120.0, description: "Full opening of the cone in degrees (CGAL's 2/3 pi)."}
+      postprocess: {type: boolean, default: true, description: "CGAL's fill, bilateral smoothing and normalisation (de-normalised here)."}
   estimate_threads:
     type: integer
     minimum: 1

@@ -45,15 +45,3 @@ rule pose_set_mesh:
         f"results/logs/distort/{{mesh}}/{POSE_SET}/{{level}}.log",
     script:
         "distorted_mesh.py"
-
-
-rule skipped_table:
-    output:
-        "results/tables/skipped.csv",
-    params:
-        skipped=SKIPPED,
-    localrule: True
-    log:
-        "results/logs/tables/skipped.log",
-    script:
-        "skipped_table.py"

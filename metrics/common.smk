@@ -97,6 +97,9 @@ RUNTIME_ROWS = [
      "benchmark": path.replace("results/runs/", "results/benchmarks/")[:-len(".npy")] + ".tsv"}
     for path, (m, d, l, method) in _JOBS.items()
 ]
+# Every estimate job's info, where a refused mesh says why (skipped.csv).
+REFUSAL_ROWS = [{k: r[k] for k in ("mesh", "distortion", "level", "method")} for r in RUNTIME_ROWS]
+ESTIMATE_INFOS = [r["info"] for r in RUNTIME_ROWS]
 TYPICAL = {"names": {"sphere": config["figures"]["sphere"], "torus": config["figures"]["torus"]}}
 for _key, _mesh in TYPICAL["names"].items():
     if _mesh in MESHES:

@@ -96,6 +96,21 @@ rule scaling_table:
         "scaling_table.py"
 
 
+rule skipped_table:
+    input:
+        infos=ESTIMATE_INFOS,
+    output:
+        "results/tables/skipped.csv",
+    params:
+        skipped=SKIPPED,
+        refusal_rows=REFUSAL_ROWS,
+    localrule: True
+    log:
+        "results/logs/tables/skipped.log",
+    script:
+        "skipped_table.py"
+
+
 rule runtime_table:
     input:
         row_files(RUNTIME_ROWS, "info", "benchmark"),

@@ -23,7 +23,8 @@ def segment_runs(mesh, runs, labels_out, info_out, *, clusters, smoothing_lambda
         ``.npy`` of shape ``(q, nf)``: the estimator's seeded runs (NaN where a facet has
         no value; a facet NaN in every run is filled by :func:`segment_by_thickness`).
     labels_out : str or Path
-        ``.npy``, ``(nf,)`` int64: the segment of every facet, ``0 .. s - 1``.
+        ``.npy``, ``(nf,)`` int64: the segment of every facet, ``0 .. s - 1``; all -1 (and
+        ``segments`` NaN in the info) when no run gives any facet a value (a refused mesh).
     info_out : str or Path
         JSON: ``facets, segments, clusters`` (the number of non-empty clusters),
         ``clusters_asked, smoothing_lambda, seed, seconds``.
@@ -43,6 +44,8 @@ def segment_runs(mesh, runs, labels_out, info_out, *, clusters, smoothing_lambda
         warnings.simplefilter("ignore", RuntimeWarning)  # a facet NaN in every run stays NaN
         mean = np.nanmean(values, axis=0)
     began = time.perf_counter()
+    if np.isnan(mean).all():  # the estimator refused the mesh (its runs' info says why)
+        return _write_unsegmented(labels_out, info_out, len(F), clusters, smoothing_lambda, seed)
     segments, cluster_labels = segment_by_thickness(
         V, F, mean, clusters=clusters, smoothing_lambda=smoothing_lambda, seed=seed)
     info = {"facets": len(F), "segments": int(segments.max()) + 1,
@@ -55,6 +58,20 @@ def segment_runs(mesh, runs, labels_out, info_out, *, clusters, smoothing_lambda
         json.dump(info, handle, indent=1)
     print(f"{info['segments']} segments ({info['clusters']} clusters) of {len(F)} facets in "
           f"{info['seconds']:.2f} s -> {labels_out}")
+    return segments
+
+
+def _write_unsegmented(labels_out, info_out, nf, clusters, smoothing_lambda, seed):
+    """Labels -1 and no segment count, for runs without any value."""
+    segments = np.full(nf, -1, dtype=np.int64)
+    info = {"facets": nf, "segments": float("nan"), "clusters": 0,
+            "clusters_asked": int(clusters), "smoothing_lambda": float(smoothing_lambda),
+            "seed": int(seed), "seconds": 0.0, "refused": "the runs give no facet a value"}
+    with atomic_output(labels_out) as temporary:
+        np.save(temporary, segments)
+    with atomic_output(info_out) as temporary, open(temporary, "w") as handle:
+        json.dump(info, handle, indent=1)
+    print(f"not segmented: the runs give no facet a value -> {labels_out}")
     return segments
 
 

@@ -58,10 +58,10 @@ def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
     # the other 36 are mirrored
     assert counts["analytic_mesh"] == 3 + 45
     assert counts["analytic_parts"] == 1
-    # the 4 estimators (delta_SDF, t, libigl's SDF, the inscribed sphere) on every mesh, and
+    # the 5 estimators (delta_SDF, t, libigl's SDF, the inscribed sphere, CGAL's SDF) on every mesh, and
     # the ablation's two variants of t on the sphere, the torus, the 9 cells of the grid's
     # diagonal and the other three benchmark meshes (plate, general, figure)
-    methods = 4
+    methods = 5
     assert counts["estimate_reference"] == methods * (3 + 45) + 2 * 14
     # floors of the estimators and the two variants on the 6 benchmark meshes
     assert counts["estimate_floor"] == (methods + 2) * 6
@@ -95,4 +95,4 @@ def test_the_whole_grid_is_computed_when_mirroring_is_off_or_inexact(tmp_path, g
     assert ("not mirroring the ellipsoid grid" in done.stderr) == note
     counts = {line.split()[0]: int(line.split()[1]) for line in done.stdout.splitlines()
               if len(line.split()) == 2 and line.split()[1].isdigit()}
-    assert counts["estimate_reference"] == 4 * meshes  # the 4 registered estimators
+    assert counts["estimate_reference"] == 5 * meshes  # the 5 registered estimators

@@ -100,3 +100,20 @@ def test_a_toy_estimator_has_its_rows_in_the_tables(toy_copy):
     assert (instability.loc[instability["method"] == "toy", "value"] == 0).all()
     robustness = pd.read_csv(toy_copy / tables[2])
     assert {"sdf", "toy"} <= set(robustness["method"])
+
+
+def test_an_estimator_that_cannot_run_here_is_left_out_with_its_reason(toy_copy):
+    # last in this module: it removes the copy's CGAL tool, as an install without CGAL has none
+    (toy_copy / "thickness" / "_cgal_tool").unlink(missing_ok=True)
+    (toy_copy / "config" / "cgal.yaml").write_text("methods: [sdf, cgal_sdf]\n")
+    environment = dict(os.environ, PYTHONPATH=str(toy_copy))
+    done = subprocess.run(
+        [sys.executable, "-m", "snakemake", "-s", str(toy_copy / "Snakefile"), "--directory",
+         str(toy_copy), "-n", "--configfile", str(toy_copy / "config" / "smoke.yaml"),
+         str(toy_copy / "config" / "toy.yaml"), str(toy_copy / "config" / "cgal.yaml")],
+        capture_output=True, text=True, env=environment, cwd=toy_copy, check=False)
+    assert done.returncode == 0, done.stderr[-3000:]
+    assert "skipping method cgal_sdf: CGAL is not built into thickness-bench" in done.stderr
+    out = done.stdout + done.stderr
+    assert "results/runs/sphere/reference/sdf.npy" in out
+    assert "cgal_sdf.npy" not in out

@@ -45,6 +45,8 @@ def estimate_runs(mesh, runs_out, info_out, *, method, q, parameters, first_seed
     Returns
     -------
     (q, nf) float64
+        All NaN when the estimator refused the mesh (:class:`thickness.estimators.MeshRefused`):
+        the info JSON then holds ``refused``, its reason, and the job succeeds.
     """
     module = estimators.estimator(method)
     reason = estimators.unavailable(method)
@@ -67,7 +69,11 @@ def estimate_runs(mesh, runs_out, info_out, *, method, q, parameters, first_seed
             runs[run] = runs[0]
             infos.append(infos[0])
             continue
-        values, info = module.estimate(V, F, seed=seed, return_info=True, **parameters)
+        try:
+            values, info = module.estimate(V, F, seed=seed, return_info=True, **parameters)
+        except estimators.MeshRefused as refusal:
+            return _write_refusal(runs_out, info_out, method, name, mesh, len(F), q, seeds,
+                                  parameters, str(refusal))
         values = np.asarray(values, dtype=np.float64)
         if values.shape != (len(F),):
             raise ValueError(f"{method} returned shape {values.shape} for {len(F)} facets")
@@ -101,6 +107,20 @@ def estimate_runs(mesh, runs_out, info_out, *, method, q, parameters, first_seed
         json.dump(summary, handle, indent=1, default=float)
     print(f"{q} runs of {method} on {len(F)} facets in {summary['seconds_job']:.2f} s "
           f"(n={summary['n']}, k={summary['k']}) -> {runs_out}")
+    return runs
+
+
+def _write_refusal(runs_out, info_out, method, name, mesh, nf, q, seeds, parameters, reason):
+    """Runs without a value and the estimator's reason, for the tables and skipped.csv."""
+    runs = np.full((q, nf), np.nan)
+    summary = {"method": method, "name": name or method, "mesh": str(mesh), "facets": nf,
+               "q": int(q), "seeds": seeds, "parameters": parameters, "n": None, "k": None,
+               "refused": reason}
+    with atomic_output(runs_out) as temporary:
+        np.save(temporary, runs)
+    with atomic_output(info_out) as temporary, open(temporary, "w") as handle:
+        json.dump(summary, handle, indent=1, default=float)
+    print(f"{method} refused {mesh}: {reason}")
     return runs
 
 

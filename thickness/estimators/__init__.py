@@ -13,8 +13,12 @@ Every estimator is a module of this package with
 - optionally ``held_settings(reference_info) -> dict``: settings that a distorted mesh's runs
   take from the info of the reference mesh's runs (t holds k/n, Section 5.3);
 - optionally ``unavailable() -> str or None``: why the estimator cannot run on this machine
-  (a library that is not installed), in one line; its jobs then write that reason instead of
-  values, and the tables list them in ``skipped.csv``.
+  (a library that is not installed), in one line; the workflow then leaves it out with that
+  reason in ``skipped.csv``.
+
+An estimator that cannot take a mesh (CGAL refuses non-manifold ones) raises
+:class:`MeshRefused` with the reason: the job then writes runs without a value and the
+reason, the tables leave those runs out, and ``skipped.csv`` lists them.
 
 Registering one is adding its module name to ``_NAMES``. Modules import their heavy
 libraries inside ``estimate``: every process that plans the DAG imports this registry.
@@ -27,7 +31,12 @@ _NAMES = (
     "t",
     "libigl_sdf",
     "inscribed_sphere",
+    "cgal_sdf",
 )
+
+
+class MeshRefused(ValueError):
+    """An estimator cannot take this mesh (its message says why, in one line)."""
 
 
 def names():
