@@ -92,6 +92,8 @@ properties:
       rays: {type: integer, minimum: 1, default: 30, description: Random rays per facet besides the normal ray.}
       cone_angle: {type: number, exclusiveMinimum: 0, maximum: 90, default: 60.0, description: Cone half-opening in degrees.}
       smoothing_iterations: {type: integer, minimum: 0, default: 3, description: Bilateral smoothing passes.}
+      sampling: {enum: [cone, vogel], default: cone, description: "The rays: uniform random ones in the cone (Eq. 3, SPEC), or CGAL's Vogel disk pattern of rays + 1 rays (the first the normal, radius i/(rays+1) of the disk, so they crowd the axis) turned by a random angle per facet (an ablation)."}
+      outliers: {enum: [deviation, mad], default: deviation, description: "The lengths averaged: those within one standard deviation of their median (SPEC), or CGAL's rule, those within 1.5 median absolute deviations of it, unweighted (an ablation)."}
   t:
     type: object
     description: Keyword arguments of thickness.robust (Table 3). k follows Eq. 12 on a reference mesh; on its distorted versions k/n is held at the reference's value.
@@ -267,6 +269,7 @@ properties:
       clusters: {type: integer, minimum: 1, default: 5, description: "Gaussian mixture components (CGAL's number_of_clusters)."}
       smoothing_lambda: {type: number, minimum: 0, default: 0.26, description: "Weight of the graph cut's smoothness term (CGAL's smoothing_lambda)."}
       seed: {type: integer, minimum: 0, default: 0, description: Seed of the mixture's initialisation.}
+      graph_cut: {enum: [cgal, converged], default: cgal, description: "cgal: CGAL 5.5's graph cut, one expansion move (its max-flow graph keeps the flow of the first move, docs/cgal.md), so the segments are CGAL's; converged: alpha expansion run to convergence (an ablation: fewer segments)."}
       distortions: {type: array, items: {type: string}, default: [smoothing, simplification], description: "Figure 18: distortions whose benchmark meshes are segmented at every level (the paper: smoothing and simplification)."}
       figure:
         type: object

@@ -7,7 +7,8 @@ from pipeline.workflow_step import run_step
 from segmentation.rand_index import rand_index
 
 COLUMNS = ["mesh", "distortion", "level", "method", "facets", "segments", "clusters",
-           "reference_segments", "segment_change", "rand_index_reference", "rand_index_parts"]
+           "reference_segments", "segment_change", "rand_index_reference", "rand_index_parts",
+           "cgal_segments", "rand_index_cgal"]
 
 
 def segmentation_table(rows, out):
@@ -21,7 +22,9 @@ def segmentation_table(rows, out):
     its nearest facet (the robustness benchmark's mapping) otherwise. ``rand_index_reference``
     compares with the undistorted mesh's segmentation by the same method, ``rand_index_parts``
     with the ground-truth parts where the mesh has them (the articulated figure; empty
-    elsewhere).
+    elsewhere). ``cgal_segments`` and ``rand_index_cgal`` are CGAL's own segmentation of the
+    same values and ours against it (:func:`segmentation.segment_runs`; empty where CGAL was
+    not built or refused the mesh).
 
     Parameters
     ----------
@@ -51,6 +54,8 @@ def segmentation_table(rows, out):
             "segment_change": abs(info["segments"] - reference_segments) / reference_segments,
             "rand_index_reference": rand_index(on_reference, reference),
             "rand_index_parts": parts,
+            "cgal_segments": info.get("cgal_segments", np.nan),
+            "rand_index_cgal": info.get("rand_index_cgal", np.nan),
         }
 
     return tabulate(rows, COLUMNS, out, values)

@@ -32,7 +32,7 @@ SEGMENTATION_CASES = list(dict.fromkeys(
             or m == SEG.get("parts_mesh"))]
     + [SEG_NOISY]))
 SEGMENTATION_SETTINGS = {"clusters": SEG["clusters"], "smoothing_lambda": SEG["smoothing_lambda"],
-                         "seed": SEG["seed"]}
+                         "seed": SEG["seed"], "graph_cut": SEG["graph_cut"]}
 
 
 def segment_path(mesh, distortion, level, method, ext="npy"):

@@ -9,10 +9,16 @@ import numpy as np
 from meshes.read_ply import read_ply
 from pipeline import atomic_output
 from pipeline.workflow_step import run_step
+from segmentation.cgal_segmentation import cgal_segmentation
+from segmentation.fill_missing_values import fill_missing_values
+from segmentation.interior_edges import interior_edges
+from segmentation.rand_index import rand_index
 from segmentation.segment_by_thickness import segment_by_thickness
+from thickness.cgal_run import CGAL_TOOL
 
 
-def segment_runs(mesh, runs, labels_out, info_out, *, clusters, smoothing_lambda, seed):
+def segment_runs(mesh, runs, labels_out, info_out, *, clusters, smoothing_lambda, seed,
+                 graph_cut="cgal"):
     """Segment ``mesh`` from the facet-wise mean of ``runs`` and write the segment labels.
 
     Parameters
@@ -27,8 +33,11 @@ def segment_runs(mesh, runs, labels_out, info_out, *, clusters, smoothing_lambda
         ``segments`` NaN in the info) when no run gives any facet a value (a refused mesh).
     info_out : str or Path
         JSON: ``facets, segments, clusters`` (the number of non-empty clusters),
-        ``clusters_asked, smoothing_lambda, seed, seconds``.
-    clusters, smoothing_lambda, seed
+        ``clusters_asked, smoothing_lambda, seed, graph_cut, seconds``; and CGAL's own
+        segmentation of the same values beside ours (``segmentation_from_sdf_values``, when
+        CGAL was built): ``cgal_segments``, ``rand_index_cgal`` (ours against CGAL's, 1 when
+        they agree on every facet pair), ``cgal_seconds``, or ``cgal_error`` (CGAL's reason).
+    clusters, smoothing_lambda, seed, graph_cut
         As in :func:`segment_by_thickness`.
 
     Returns
@@ -47,11 +56,13 @@ def segment_runs(mesh, runs, labels_out, info_out, *, clusters, smoothing_lambda
     if np.isnan(mean).all():  # the estimator refused the mesh (its runs' info says why)
         return _write_unsegmented(labels_out, info_out, len(F), clusters, smoothing_lambda, seed)
     segments, cluster_labels = segment_by_thickness(
-        V, F, mean, clusters=clusters, smoothing_lambda=smoothing_lambda, seed=seed)
+        V, F, mean, clusters=clusters, smoothing_lambda=smoothing_lambda, seed=seed,
+        graph_cut=graph_cut)
     info = {"facets": len(F), "segments": int(segments.max()) + 1,
             "clusters": len(np.unique(cluster_labels)), "clusters_asked": int(clusters),
             "smoothing_lambda": float(smoothing_lambda), "seed": int(seed),
-            "seconds": time.perf_counter() - began}
+            "graph_cut": graph_cut, "seconds": time.perf_counter() - began}
+    info.update(_beside_cgal(V, F, mean, segments, clusters, smoothing_lambda))
     with atomic_output(labels_out) as temporary:
         np.save(temporary, np.asarray(segments, dtype=np.int64))
     with atomic_output(info_out) as temporary, open(temporary, "w") as handle:
@@ -59,6 +70,22 @@ def segment_runs(mesh, runs, labels_out, info_out, *, clusters, smoothing_lambda
     print(f"{info['segments']} segments ({info['clusters']} clusters) of {len(F)} facets in "
           f"{info['seconds']:.2f} s -> {labels_out}")
     return segments
+
+
+def _beside_cgal(V, F, mean, segments, clusters, smoothing_lambda):
+    """CGAL's segmentation of the same (filled) values, and how far ours is from it."""
+    if not CGAL_TOOL.exists():
+        return {"cgal_error": "CGAL is not built (docs/cgal.md)"}
+    began = time.perf_counter()
+    try:
+        filled = fill_missing_values(mean, interior_edges(V, F)[0])
+        theirs = cgal_segmentation(V, F, filled, clusters=clusters,
+                                   smoothing_lambda=smoothing_lambda)
+    except ValueError as error:  # CGALError is one: CGAL refused or failed on this mesh
+        return {"cgal_error": str(error).splitlines()[0]}
+    return {"cgal_segments": int(theirs.max()) + 1,
+            "rand_index_cgal": float(rand_index(segments, theirs)),
+            "cgal_seconds": time.perf_counter() - began}
 
 
 def _write_unsegmented(labels_out, info_out, nf, clusters, smoothing_lambda, seed):
