@@ -14,12 +14,15 @@ robustness_seeds: independent
 variants:
   t_vertex_normals: {base: t, parameters: {normals: vertex}, label: "t, vertex normals"}
   t_no_queries: {base: t, parameters: {queries_in_cloud: false}, label: "t, queries not in the cloud"}
+  # CGAL's ray pattern and outlier rule in delta_SDF: 24 rays + the normal ray = CGAL's 25
+  # (its Vogel sample 0 is the normal), half-opening 60 = CGAL's full opening 2/3 pi
+  sdf_cgal_sampling: {base: sdf, parameters: {sampling: vogel, outliers: mad, rays: 24, cone_angle: 60.0}, label: "δ_SDF, CGAL's sampling"}
 
 # The ablation (fig_ablation, ablation.csv): R of each variant against noise and
 # simplification beside delta_SDF, t and their floors on the benchmark meshes, and the
 # accuracy of each on the sphere, the torus and the ellipsoid grid's diagonal.
 ablation:
-  variants: [t_vertex_normals, t_no_queries]
+  variants: [t_vertex_normals, t_no_queries, sdf_cgal_sampling]
   distortions: {noise: [0.001, 0.01], simplification: [0.25, 0.05]}
 
 analytic:

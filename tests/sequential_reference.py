@@ -51,6 +51,29 @@ def outlier_robust_mean_sequential(lengths):
     return np.array(result)
 
 
+def mad_robust_mean_sequential(lengths, factor=1.5):
+    """CGAL's rule: mean of the valid lengths within ``factor`` MADs of their median.
+
+    Both medians the middle value, or the mean of the two middle ones, of the sorted values;
+    the median when the lengths kept sum to 0.
+    """
+    def median(values):
+        values, half = sorted(values), len(values) // 2
+        return values[half] if len(values) % 2 else (values[half - 1] + values[half]) / 2.0
+
+    result = []
+    for row in lengths:
+        valid = [x for x in row if not np.isnan(x)]
+        if not valid:
+            result.append(np.nan)
+            continue
+        middle = median(valid)
+        mad = median([abs(x - middle) for x in valid])
+        kept = [x for x in valid if abs(x - middle) <= factor * mad]
+        result.append(sum(kept) / len(kept) if sum(kept) != 0.0 else middle)
+    return np.array(result)
+
+
 def bilateral_pass_sequential(values, F):
     """One bilateral pass over the vertex-sharing facet neighbourhood, facet by facet."""
     neighbours = [set() for _ in range(len(F))]

@@ -2,12 +2,23 @@
 
 import numpy as np
 import pytest
-from sequential_reference import bilateral_pass_sequential, outlier_robust_mean_sequential
+from sequential_reference import (
+    bilateral_pass_sequential,
+    mad_robust_mean_sequential,
+    outlier_robust_mean_sequential,
+)
 
 import analytic
 import thickness
+from thickness.cone_directions import GOLDEN_ANGLE, cone_directions, vogel_directions
+from thickness.facet_frames import tangent_frames
 from thickness.facet_neighbours import facet_neighbours
-from thickness.sdf import _bilateral_pass, _fill_from_neighbours, _outlier_robust_mean
+from thickness.sdf import (
+    _bilateral_pass,
+    _fill_from_neighbours,
+    _mad_robust_mean,
+    _outlier_robust_mean,
+)
 
 
 def test_outlier_robust_mean_equals_the_plain_loop():
@@ -77,8 +88,92 @@ def test_info_counts_rays_and_facets():
     assert info["filled_from_neighbours"] == 0 and info["degenerate"] == 0
 
 
-@pytest.mark.parametrize("kwargs", [{"rays": 0}, {"cone_angle": 90}, {"smoothing_iterations": -1}])
+@pytest.mark.parametrize("kwargs", [{"rays": 0}, {"cone_angle": 90}, {"smoothing_iterations": -1},
+                                    {"sampling": "disk"}, {"outliers": "iqr"}])
 def test_bad_parameters_are_refused(kwargs):
     V, F = analytic.sphere(1.0, 8, 6)
     with pytest.raises(ValueError, match=next(iter(kwargs))):
         thickness.sdf(V, F, **kwargs)
+
+
+def _unit_normals(count, seed):
+    normals = np.random.default_rng(seed).normal(size=(count, 3))
+    return normals / np.linalg.norm(normals, axis=1, keepdims=True)
+
+
+@pytest.mark.parametrize("half_angle", [10.0, 60.0, 85.0])
+def test_vogel_directions_follow_cgals_pattern_inside_the_cone(half_angle):
+    normals, rays = _unit_normals(50, 3), 24
+    frames = tangent_frames(normals)
+    directions = vogel_directions(normals, rays, half_angle, np.random.default_rng(0), frames)
+    assert directions.shape == (50, rays + 1, 3)
+    np.testing.assert_allclose(np.linalg.norm(directions, axis=-1), 1.0, rtol=1e-14)
+    np.testing.assert_array_equal(directions[:, 0], normals)  # CGAL's sample 0: the normal
+    along = np.einsum("nrk,nk->nr", directions, normals)
+    assert np.all(np.degrees(np.arccos(np.clip(along, -1, 1))) <= half_angle + 1e-9)
+    # before the mapping, sample i of N = rays + 1 lies at disk radius i / N (CGAL's law),
+    # i.e. tan(angle to the axis) = (i / N) tan(phi)
+    across = np.linalg.norm(directions - along[..., None] * normals[:, None], axis=-1)
+    radius = across / along / np.tan(np.radians(half_angle))
+    np.testing.assert_allclose(radius, np.broadcast_to(np.arange(rays + 1) / (rays + 1),
+                                                       radius.shape), atol=1e-12)
+    # and at angle i (3 - sqrt 5) pi plus one turn per facet
+    x, y = frames
+    angle = np.arctan2(np.einsum("nrk,nk->nr", directions, y),
+                       np.einsum("nrk,nk->nr", directions, x))[:, 1:]
+    turn = np.angle(np.exp(1j * (angle - np.arange(1, rays + 1) * GOLDEN_ANGLE)))
+    np.testing.assert_allclose(np.angle(np.exp(1j * (turn - turn[:, :1]))), 0.0, atol=1e-9)
+
+
+def test_the_vogel_turn_differs_between_facets_and_seeds_and_repeats_with_a_seed():
+    normals = _unit_normals(40, 4)
+    a = vogel_directions(normals, 24, 60.0, np.random.default_rng(1))
+    np.testing.assert_array_equal(a, vogel_directions(normals, 24, 60.0,
+                                                      np.random.default_rng(1)))
+    b = vogel_directions(normals, 24, 60.0, np.random.default_rng(2))
+    assert np.all(np.any(np.abs(a[:, 1:] - b[:, 1:]) > 1e-6, axis=(1, 2)))
+    # the same normal in every facet: only the turn tells the facets apart
+    same = vogel_directions(np.tile([[0.0, 0.0, 1.0]], (40, 1)), 24, 60.0,
+                            np.random.default_rng(1))
+    first = np.arctan2(same[:, 1, 1], same[:, 1, 0])
+    assert len(np.unique(np.round(first, 9))) == 40
+
+
+def test_cone_sampling_is_still_eq_3():
+    normals = _unit_normals(30, 5)
+    directions = cone_directions(normals, 30, 60.0, np.random.default_rng(0))
+    along = np.einsum("nrk,nk->nr", directions, normals)
+    assert directions.shape == (30, 31, 3) and np.all(along >= 0.5 - 1e-12)
+
+
+def test_mad_robust_mean_equals_the_plain_loop():
+    rng = np.random.default_rng(6)
+    lengths = rng.gamma(2.0, 1.0, size=(300, 25))
+    lengths[rng.random(lengths.shape) < 0.2] = np.nan
+    lengths[5] = np.nan
+    lengths[7, 1:] = np.nan  # one valid length: itself
+    lengths[8, :] = 1.0
+    lengths[8, :3] = [5.0, 0.2, np.nan]  # MAD 0: only the median's value kept
+    lengths[9, :4], lengths[9, 4:] = [1.0, 2.0, 3.0, 10.0], np.nan  # even count
+    expected = mad_robust_mean_sequential(lengths)
+    np.testing.assert_allclose(_mad_robust_mean(lengths), expected, rtol=1e-14)
+    assert expected[8] == 1.0 and expected[9] == 2.0 and np.isnan(expected[5])
+
+
+@pytest.mark.parametrize("settings", [{"sampling": "vogel"}, {"outliers": "mad"},
+                                      {"sampling": "vogel", "outliers": "mad", "rays": 24}])
+def test_the_cgal_settings_are_seeded_and_differ_from_the_default(settings):
+    V, F = analytic.torus(2.0, 0.5, 20, 12)
+    a = thickness.sdf(V, F, seed=4, **settings)
+    np.testing.assert_array_equal(a, thickness.sdf(V, F, seed=4, **settings))
+    assert not np.array_equal(a, thickness.sdf(V, F, seed=5, **settings))
+    assert not np.array_equal(a, thickness.sdf(V, F, seed=4))
+    assert np.all(np.isfinite(a)) and 0.3 < np.median(a) < 0.55
+
+
+def test_the_defaults_are_spec_s_cone_and_deviation_rule():
+    V, F = analytic.torus(2.0, 0.5, 20, 12)
+    np.testing.assert_array_equal(
+        thickness.sdf(V, F, seed=2),
+        thickness.sdf(V, F, seed=2, sampling="cone", outliers="deviation"),
+    )

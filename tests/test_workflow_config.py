@@ -59,14 +59,14 @@ def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
     assert counts["analytic_mesh"] == 3 + 45
     assert counts["analytic_parts"] == 1
     # the 5 estimators (delta_SDF, t, libigl's SDF, the inscribed sphere, CGAL's SDF) on every mesh, and
-    # the ablation's two variants of t on the sphere, the torus, the 9 cells of the grid's
-    # diagonal and the other three benchmark meshes (plate, general, figure)
-    methods = 5
-    assert counts["estimate_reference"] == methods * (3 + 45) + 2 * 14
-    # floors of the estimators and the two variants on the 6 benchmark meshes
-    assert counts["estimate_floor"] == (methods + 2) * 6
+    # the ablation's three variants (two of t, one of delta_SDF) on the sphere, the torus, the 9
+    # cells of the grid's diagonal and the other three benchmark meshes (plate, general, figure)
+    methods, variants = 5, 3
+    assert counts["estimate_reference"] == methods * (3 + 45) + variants * 14
+    # floors of the estimators and the variants on the 6 benchmark meshes
+    assert counts["estimate_floor"] == (methods + variants) * 6
     # the variants on 4 ablation levels of 6 meshes, less the sphere's 5% simplification
-    assert counts["estimate_distorted"] == methods * counts["distort"] + 2 * (4 * 6 - 1)
+    assert counts["estimate_distorted"] == methods * counts["distort"] + variants * (4 * 6 - 1)
     # Figure 5's four k on the figure
     assert counts["estimate_k_sweep"] == 4
     # every method on the 6 benchmark meshes' references, their smoothing (6 levels) and

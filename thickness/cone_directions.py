@@ -1,4 +1,4 @@
-"""Uniform random ray directions in a cone (Eq. 3 of the paper)."""
+"""Ray directions in a cone: uniform random ones (Eq. 3 of the paper), or CGAL's Vogel disk."""
 
 import numpy as np
 
@@ -49,3 +49,41 @@ def directions_from_draws(normals, frames, lam, theta):
     )
     directions /= np.linalg.norm(directions, axis=-1, keepdims=True)
     return directions
+
+
+# CGAL's Vogel disk (Surface_mesh_segmentation/internal/Disk_samplers.h, the default sampler
+# of sdf_values): the golden angle (3 - sqrt 5) pi between consecutive samples
+GOLDEN_ANGLE = (3.0 - np.sqrt(5.0)) * np.pi
+
+
+def vogel_directions(normals, rays, half_angle, rng, frames=None):
+    """CGAL's Vogel disk pattern of ``rays + 1`` rays in the cone, turned at random per cone.
+
+    CGAL's default sampler (``Vogel_disk_sampling`` with its biased-to-centre power 1 and
+    uniform weights) places sample ``i = 0 .. N-1`` of ``N`` at disk radius ``R = i / N`` and
+    angle ``i (3 - sqrt 5) pi``, so the rays crowd the axis; it maps the unit disk into the
+    cone as ``cos(phi) n + sin(phi) R (cos x + sin y)``, i.e. ``lambda = R tan(phi)`` in the
+    terms of :func:`cone_directions`. Here ``N = rays + 1``: sample 0 (``R = 0``) is the
+    normal ray, so ``rays`` counts the rays besides it as in :func:`cone_directions`, and
+    ``rays = 24`` is CGAL's 25. CGAL's pattern is fixed; here each cone is turned about its
+    axis by one angle drawn uniformly in ``[0, 2 pi)`` from ``rng``.
+
+    Returns
+    -------
+    (n, rays + 1, 3) float64
+        Unit directions; index 0 of each cone is the normal itself.
+    """
+    lam, theta = vogel_draws(len(normals), rays, half_angle, rng)
+    frames = tangent_frames(normals) if frames is None else frames
+    directions = directions_from_draws(normals, frames, lam, theta)
+    directions[:, 0] = normals
+    return directions
+
+
+def vogel_draws(count, rays, half_angle, rng):
+    """``lambda`` and ``theta``, each ``(count, rays + 1)``, of CGAL's pattern turned per cone."""
+    i = np.arange(rays + 1)
+    radius = i / (rays + 1)
+    turn = rng.uniform(0.0, 2.0 * np.pi, size=(count, 1))
+    lam = np.broadcast_to(radius * np.tan(np.radians(half_angle)), (count, rays + 1))
+    return lam, i * GOLDEN_ANGLE + turn

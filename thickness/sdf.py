@@ -6,13 +6,20 @@ import warnings
 import numpy as np
 
 from .check_input import check_count, check_input, check_range
-from .cone_directions import cone_directions
+from .cone_directions import cone_directions, vogel_directions
 from .facet_frames import facet_frames
 from .facet_neighbours import facet_neighbours
 from .ray_caster import RayCaster
 
+SAMPLINGS = {"cone": cone_directions, "vogel": vogel_directions}
+OUTLIER_RULES = ("deviation", "mad")
+# CGAL's outlier rule keeps the lengths within this many median absolute deviations of the
+# median (CGAL_NUMBER_OF_MAD in Surface_mesh_segmentation/internal/SDF_calculation.h)
+NUMBER_OF_MAD = 1.5
 
-def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, seed=0, return_info=False):
+
+def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, sampling="cone",
+        outliers="deviation", seed=0, return_info=False):
     """Shape Diameter Function per facet, as a half-diameter (radius).
 
     From every facet centroid, ``rays`` random rays in the inward cone of half-opening
@@ -32,6 +39,14 @@ def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, seed=0, retur
         Half-opening of the cone in degrees, in (0, 90).
     smoothing_iterations : int
         Bilateral smoothing passes (0 to skip).
+    sampling : {"cone", "vogel"}
+        The rays: uniform random ones in the cone (Eq. 3, SPEC), or CGAL's Vogel disk
+        pattern, turned by a random angle per facet (:func:`thickness.cone_directions.
+        vogel_directions`; an ablation).
+    outliers : {"deviation", "mad"}
+        The lengths averaged: those within one standard deviation of the median (SPEC), or
+        CGAL's rule, those within 1.5 median absolute deviations of it, unweighted as in
+        CGAL's default (an ablation).
     seed : int or numpy.random.Generator
     return_info : bool
         Also return a dict of counts and timings.
@@ -50,11 +65,15 @@ def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, seed=0, retur
     check_count("rays", rays, 1)
     check_count("smoothing_iterations", smoothing_iterations, 0)
     check_range("cone_angle", cone_angle, 0.0, 90.0, low_open=True, high_open=True)
+    if sampling not in SAMPLINGS:
+        raise ValueError(f"sampling must be one of {sorted(SAMPLINGS)}, not {sampling!r}")
+    if outliers not in OUTLIER_RULES:
+        raise ValueError(f"outliers must be one of {list(OUTLIER_RULES)}, not {outliers!r}")
     rng = np.random.default_rng(seed)
     with RayCaster(V, F) as caster:
         centroids, inward, _, degenerate = facet_frames(V, F, caster.diagonal)
         cast_from = np.flatnonzero(~degenerate)
-        directions = cone_directions(inward[cast_from], rays, cone_angle, rng)
+        directions = SAMPLINGS[sampling](inward[cast_from], rays, cone_angle, rng)
         rays_began = time.perf_counter()
         per_facet = directions.shape[1]
         length, hit = caster.first_hit(
@@ -70,7 +89,8 @@ def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, seed=0, retur
     valid = (hit >= 0) & (facing > 0)
     lengths = np.where(valid, length, np.nan).reshape(-1, per_facet)
     raw = np.full(len(F), np.nan)
-    raw[cast_from] = 0.5 * _outlier_robust_mean(lengths)
+    robust_mean = _outlier_robust_mean if outliers == "deviation" else _mad_robust_mean
+    raw[cast_from] = 0.5 * robust_mean(lengths)
 
     rows, cols = facet_neighbours(F, len(V), keep=~degenerate)
     missing_before = int(np.count_nonzero(np.isnan(raw[cast_from])))
@@ -102,6 +122,24 @@ def _outlier_robust_mean(lengths):
         spread = np.nanstd(lengths, axis=1, keepdims=True)
         kept = np.where(np.abs(lengths - median) <= spread, lengths, np.nan)
         return np.nanmean(kept, axis=1)
+
+
+def _mad_robust_mean(lengths):
+    """CGAL's rule: the mean of each row's lengths within 1.5 MAD of the row's median.
+
+    The median absolute deviation is the median of ``|length - median|`` over the row's valid
+    lengths (both medians the mean of the two middle values of an even count, as CGAL's); a
+    row whose kept lengths sum to 0 gets its median, as in CGAL.
+    """
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        median = np.nanmedian(lengths, axis=1, keepdims=True)
+        deviation = np.abs(lengths - median)
+        mad = np.nanmedian(deviation, axis=1, keepdims=True)
+        kept = np.where(deviation <= NUMBER_OF_MAD * mad, lengths, np.nan)
+        total = np.nansum(kept, axis=1)
+        mean = total / np.count_nonzero(~np.isnan(kept), axis=1)
+        return np.where(total == 0.0, median[:, 0], mean)
 
 
 def _fill_from_neighbours(values, rows, cols):
