@@ -2,6 +2,9 @@
 # (Functions and lists only; the rules are in rules.smk.)
 
 FIG = config["figures"]
+#: The method of the panels the paper draws for t alone (Figure 6's gallery, the local
+#: errors of Figures 12 to 16): t, or a run's first method when t is not among them.
+FOCUS = "t" if "t" in METHODS else METHODS[0]
 _NAMED = [m for m, e in MESHES.items() if e["kind"] != "analytic" or not e.get("grid")
           or m in config["analytic"]]
 GALLERY = FIG.get("gallery") or _NAMED
@@ -52,13 +55,14 @@ def _closeup(distortion):
         mesh = next((m for m, d, _ in DISTORTED if d == distortion), mesh)
         levels = _levels(mesh, distortion)
     return {"mesh": mesh, "reference_ply": f"results/meshes/{mesh}/reference.ply",
+            "method": FOCUS,
             "levels": [{"level": l, "ply": f"results/meshes/{mesh}/{distortion}/{l}.ply",
-                        **_pair(mesh, distortion, l, "t")} for l in levels]}
+                        **_pair(mesh, distortion, l, FOCUS)} for l in levels]}
 
 
 GALLERY_PARAMS = [{"mesh": m, "ply": f"results/meshes/{m}/reference.ply",
-                   "runs": f"results/runs/{m}/reference/t.npy",
-                   "colored": f"results/colored/gallery/{m}_t.ply"} for m in GALLERY]
+                   "runs": f"results/runs/{m}/reference/{FOCUS}.npy",
+                   "colored": f"results/colored/gallery/{m}_{FOCUS}.ply"} for m in GALLERY]
 FIG07_PANELS = [
     {"title": f"(a) unit sphere ({FIG['sphere']}, {MESHES[FIG['sphere']]['facets']:,} facets)",
      "truth": f"results/truth/{FIG['sphere']}.npy", "runs": _reference_runs(FIG["sphere"])},

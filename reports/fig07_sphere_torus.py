@@ -4,11 +4,24 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from metrics import histogram, instability, shared_bins
-from reports.style import METHOD_COLOR, METHOD_LABEL, THICKNESS_UNIT, figure_step, save_figure
+from reports.style import (
+    METHOD_COLOR,
+    METHOD_LABEL,
+    THICKNESS_UNIT,
+    deterministic,
+    figure_step,
+    legend_below,
+    linestyle,
+    save_figure,
+)
 
 
 def fig07_sphere_torus(panels, png, pdf):
-    """Normalised per-facet histograms of both methods, the exact thickness marked.
+    """Normalised per-facet histograms of every method, the exact thickness marked.
+
+    Each method is a light fill under an outline in its colour and line style, so that four
+    to six overlapping distributions stay apart; a deterministic method's instability reads
+    "0 by construction" in the legend.
 
     Parameters
     ----------
@@ -16,17 +29,22 @@ def fig07_sphere_torus(panels, png, pdf):
         ``title, truth`` (path of g(f)), ``runs`` ({method: runs path}).
     png, pdf : str or Path
     """
-    figure, axes = plt.subplots(1, len(panels), figsize=(6.2 * len(panels), 4.4), squeeze=False)
+    figure, axes = plt.subplots(1, len(panels), figsize=(7.4 * len(panels), 4.6), squeeze=False)
     for ax, panel in zip(axes[0], panels):
         truth = np.load(panel["truth"])
         means = {m: np.nanmean(np.load(p), axis=0) for m, p in panel["runs"].items()}
         edges = shared_bins(np.concatenate(list(means.values())), truth, bins=48)
         for method, mu in means.items():
             mass, _ = histogram(mu, edges)
-            level = instability(np.load(panel["runs"][method])).global_value
-            ax.stairs(100 * mass, edges, fill=True, alpha=0.45, color=METHOD_COLOR[method],
-                      label=f"{METHOD_LABEL[method]}: median {np.nanmedian(mu):.3f}, "
-                            f"$I^q$ = {100 * level:.2f}%")
+            if deterministic(method):
+                spread = "$I^q$ 0 by construction"
+            else:
+                spread = (f"$I^q$ = "
+                          f"{100 * instability(np.load(panel['runs'][method])).global_value:.2f}%")
+            ax.stairs(100 * mass, edges, fill=True, alpha=0.18, color=METHOD_COLOR[method])
+            ax.stairs(100 * mass, edges, lw=1.6, color=METHOD_COLOR[method],
+                      ls=linestyle(method),
+                      label=f"{METHOD_LABEL[method]}: median {np.nanmedian(mu):.3f}, {spread}")
         low, high = truth.min(), truth.max()
         if np.isclose(low, high):
             ax.axvline(low, color="k", ls="--", lw=1.5, label=f"exact thickness {low:g}")
@@ -35,7 +53,7 @@ def fig07_sphere_torus(panels, png, pdf):
         ax.set_xlabel(THICKNESS_UNIT)
         ax.set_ylabel("facets (% per bin)")
         ax.set_title(panel["title"])
-        ax.legend(loc="upper left")
+        legend_below(ax, columns=2, offset=0.2, fontsize=7.5)
     figure.suptitle("Figure 7: per-facet distribution of the estimates against the exact thickness")
     figure.tight_layout()
     save_figure(figure, png, pdf)

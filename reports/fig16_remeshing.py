@@ -13,7 +13,9 @@ from reports.style import (
     ERROR_UNIT,
     METHOD_COLOR,
     METHOD_LABEL,
+    deterministic,
     figure_step,
+    legend_below,
     save_figure,
 )
 from thickness.write_colored_ply import write_colored_ply
@@ -22,8 +24,11 @@ from thickness.write_colored_ply import write_colored_ply
 def fig16_remeshing(mesh, reference_ply, cases, shown, png, pdf, colored, table=None):
     """(a) distribution of the local error per remeshing of one mesh; (b) the coloured mesh.
 
-    Panel (a) marks each method's floor on the mesh (R between two independent seed sets of
-    the undistorted mesh, from ``table``) as a vertical dashed line.
+    Panel (a) draws every method (colour = method, line style = case) and marks each
+    seeded method's floor on the mesh (R between two independent seed sets of the
+    undistorted mesh, from ``table``) as a vertical dashed line; a deterministic method's
+    floor is 0 by construction. Panel (b) is the paper's: the local error of one method (t,
+    when it ran).
 
     Parameters
     ----------
@@ -32,12 +37,13 @@ def fig16_remeshing(mesh, reference_ply, cases, shown, png, pdf, colored, table=
     cases : list of dict
         ``distortion, level`` and ``runs``: {method: {"reference", "distorted", "mapping"}}.
     shown : dict
-        ``distortion, level`` of the case drawn on the mesh (panel b).
+        ``distortion, level`` of the case drawn on the mesh (panel b), and its ``method``
+        (default t).
     png, pdf, colored : str or Path
     table : str or Path, optional
         ``robustness.csv``, for the floors.
     """
-    figure = plt.figure(figsize=(13, 5.4))
+    figure = plt.figure(figsize=(13, 6.2))
     a = figure.add_subplot(1, 2, 1)
     errors = {}
     for case in cases:
@@ -58,7 +64,7 @@ def fig16_remeshing(mesh, reference_ply, cases, shown, png, pdf, colored, table=
                          f"global {np.nanmean(local):.2f}%, max {np.nanmax(local):.1f}%")
     floor = floor_by_mesh(pd.read_csv(table)) if table else {}
     for method in dict.fromkeys(m for case in cases for m in case["runs"]):
-        if (mesh, method) in floor:
+        if (mesh, method) in floor and not deterministic(method):
             a.axvline(100 * floor[(mesh, method)], color=METHOD_COLOR[method], lw=1.0,
                       ls=(0, (4, 3)), label=f"floor of {METHOD_LABEL[method]} (global): "
                                             f"{100 * floor[(mesh, method)]:.2f}%")
@@ -66,16 +72,19 @@ def fig16_remeshing(mesh, reference_ply, cases, shown, png, pdf, colored, table=
     a.set_xlabel(f"local error $R^q(f)$, {ERROR_UNIT}")
     a.set_ylabel("facets (% per bin)")
     a.set_title(f"(a) local error on {mesh} per remeshing")
-    a.legend(fontsize=7.5, loc="upper left")
+    legend_below(a, columns=2, offset=0.14, fontsize=7.5)
     b = figure.add_subplot(1, 2, 2, projection="3d")
-    local = errors[(shown["distortion"], shown["level"], "t")]
+    method = shown.get("method", "t")
+    local = errors[(shown["distortion"], shown["level"], method)]
     V, F = read_ply(reference_ply)
     norm = Normalize(0.0, np.nanmax(local))
     write_colored_ply(colored, V, F, local, vmin=0.0, vmax=float(np.nanmax(local)),
                       colormap=ERROR_CMAP)
     mappable = draw_mesh(b, V, F, local, norm, ERROR_CMAP)
-    figure.colorbar(mappable, ax=b, shrink=0.7, pad=0.05).set_label(f"local error of t, {ERROR_UNIT}")
-    b.set_title(f"(b) {mesh}: local error of t after {shown['distortion']} {shown['level']}\n"
+    figure.colorbar(mappable, ax=b, shrink=0.7, pad=0.05).set_label(
+        f"local error of {METHOD_LABEL[method]}, {ERROR_UNIT}")
+    b.set_title(f"(b) {mesh}: local error of {METHOD_LABEL[method]} after "
+                f"{shown['distortion']} {shown['level']}\n"
                 f"global {np.nanmean(local):.2f}%, max {np.nanmax(local):.2f}% "
                 "(on the reference facets)", fontsize=10)
     figure.suptitle("Figure 16: robustness to remeshing")

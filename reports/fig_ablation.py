@@ -9,6 +9,7 @@ from reports.style import (
     ERROR_UNIT,
     METHOD_COLOR,
     METHOD_LABEL,
+    deterministic,
     figure_step,
     linestyle,
     save_figure,
@@ -20,7 +21,8 @@ def fig_ablation(table, png, pdf):
 
     Each robustness panel draws every method of the ablation (delta_SDF, t and the variants,
     colour = method, line style = base method) and, dashed in the same colour, each method's
-    floor on that mesh: R between two independent seed sets of the undistorted mesh. The
+    floor on that mesh: R between two independent seed sets of the undistorted mesh (0 by
+    construction for a deterministic method, not drawn). The
     last row is the global accuracy of each method on the analytic meshes of the ablation.
 
     Parameters
@@ -38,7 +40,7 @@ def fig_ablation(table, png, pdf):
     methods = list(dict.fromkeys(data["method"]))
     columns = max(1, len(meshes))
     rows = len(kinds) + (1 if len(accurate) else 0)
-    figure = plt.figure(figsize=(3.5 * columns, 3.1 * rows + 0.9))
+    figure = plt.figure(figsize=(max(3.5 * columns, 7.5), 3.1 * rows + 0.9))  # the legend's width
     grid = figure.add_gridspec(rows, columns)
     for r, kind in enumerate(kinds):
         for c, mesh in enumerate(meshes):
@@ -51,7 +53,7 @@ def fig_ablation(table, png, pdf):
                               color=METHOD_COLOR[method], ls=linestyle(method),
                               label=METHOD_LABEL[method])
                 own = floor[(floor["mesh"] == mesh) & (floor["method"] == method)]
-                if len(own):
+                if len(own) and not deterministic(method):
                     axis.axhline(100 * own["value"].iloc[0], color=METHOD_COLOR[method],
                                  lw=0.8, ls=(0, (4, 3)), alpha=0.8)
             levels = part["level"].to_numpy()

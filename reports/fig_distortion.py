@@ -16,7 +16,10 @@ from reports.style import (
     MARKERS,
     METHOD_COLOR,
     METHOD_LABEL,
+    SHORT_BY_CONSTRUCTION,
+    deterministic,
     figure_step,
+    legend_below,
     linestyle,
     save_figure,
 )
@@ -26,11 +29,15 @@ from thickness.write_colored_ply import write_colored_ply
 def fig_distortion(title, distortion, table, closeup, png, pdf, colored):
     """The three panels of a distortion benchmark figure (Figures 12 to 15 of the paper).
 
-    (a) global error against level for every benchmark mesh, colour = method, marker =
-    mesh, each mesh's floor (R between two independent seed sets of the undistorted mesh) a
-    thin dashed line in the method's colour, marked by the mesh's marker at the right; (b) sorted local error of t per level on the close-up mesh, log axis; (c) the
-    close-up mesh at the strongest level (the last level of the config) coloured by the
-    local error of t (on the reference mesh when the distortion re-tessellates).
+    (a) global error against level for every benchmark mesh and every method, colour and
+    line style = method, marker = mesh (two legends under the panel), each mesh's floor (R
+    between two independent seed sets of the undistorted mesh) a thin dashed line in the
+    method's colour, marked by the mesh's marker at the right; a deterministic method's
+    floor is 0 by construction, named in the legend, not drawn. (b) sorted local error of
+    the close-up method (t, the paper's, when it ran) per level on the close-up mesh, log
+    axis; (c) the close-up mesh at the strongest level (the last level of the config)
+    coloured by that method's local error (on the reference mesh when the distortion
+    re-tessellates).
 
     Parameters
     ----------
@@ -39,8 +46,8 @@ def fig_distortion(title, distortion, table, closeup, png, pdf, colored):
     table : str or Path
         ``robustness.csv``.
     closeup : dict
-        ``mesh, reference_ply`` and ``levels``: list of {``level, ply, reference, distorted,
-        mapping``} for t, mildest first.
+        ``mesh, reference_ply``, ``method`` (of panels b and c; default t) and ``levels``:
+        list of {``level, ply, reference, distorted, mapping``} of that method, mildest first.
     png, pdf : str or Path
     colored : str or Path
         PLY of panel (c), for MeshLab.
@@ -51,30 +58,41 @@ def fig_distortion(title, distortion, table, closeup, png, pdf, colored):
     figure = plt.figure(figsize=(17, 5.3))
     a = figure.add_subplot(1, 3, 1)
     levels = data["level"].to_numpy()
-    for i, (mesh, group) in enumerate(data.groupby("mesh", sort=False)):
-        for method, rows in group.groupby("method", sort=False):
-            rows = rows.sort_values("level")
+    methods = [m for m in METHOD_COLOR if m in set(data["method"])]  # registry, then variants
+    mesh_names = list(dict.fromkeys(data["mesh"]))
+    drawn_floors = []
+    for i, mesh in enumerate(mesh_names):
+        for method in methods:
+            rows = data[(data["mesh"] == mesh) & (data["method"] == method)].sort_values("level")
             a.plot(rows["level"], 100 * rows["value"], marker=MARKERS[i % len(MARKERS)],
-                   color=METHOD_COLOR[method], ls=linestyle(method),
-                   label=f"{mesh}, {METHOD_LABEL[method]}")
-            if (mesh, method) in floor:
+                   color=METHOD_COLOR[method], ls=linestyle(method), ms=4.5)
+            if (mesh, method) in floor and not deterministic(method):
+                drawn_floors.append(floor[(mesh, method)])
                 a.axhline(100 * floor[(mesh, method)], color=METHOD_COLOR[method], lw=0.8,
                           ls=(0, (4, 3)), alpha=0.7)
                 a.plot([levels.max()], [100 * floor[(mesh, method)]], ls="none",
                        marker=MARKERS[i % len(MARKERS)], mfc="none", ms=5,
                        color=METHOD_COLOR[method])
-    if floor:
-        a.plot([], [], color="0.4", lw=0.8, ls=(0, (4, 3)),
-               label="floor: two seed sets of the undistorted mesh")
     if levels.size and levels.min() > 0 and levels.max() / levels.min() > 20:
         a.set_xscale("log")
-    if len(data) and (data["value"] > 0).all() and all(v > 0 for v in floor.values()):
+    if len(data) and (data["value"] > 0).all() and all(v > 0 for v in drawn_floors):
         a.set_yscale("log")
     a.set_xlabel(distortions.level_label(distortion))
     a.set_ylabel(f"global error $R^q$, {ERROR_UNIT}")
-    a.set_title("(a) global error against level")
-    a.legend(fontsize=7, ncol=2, loc="best")
+    a.set_title("(a) global error against level, every method")
+    handles = [plt.Line2D([], [], color=METHOD_COLOR[m], ls=linestyle(m), lw=1.6)
+               for m in methods]
+    labels = [METHOD_LABEL[m] + (f" (floor {SHORT_BY_CONSTRUCTION})" if deterministic(m) else "")
+              for m in methods]
+    handles += [plt.Line2D([], [], color="0.3", ls="none", marker=MARKERS[i % len(MARKERS)])
+                for i in range(len(mesh_names))]
+    labels += [f"mesh {mesh}" for mesh in mesh_names]
+    if drawn_floors:
+        handles.append(plt.Line2D([], [], color="0.4", lw=0.8, ls=(0, (4, 3))))
+        labels.append("floor: two seed sets of the undistorted mesh")
+    legend_below(a, handles, labels, columns=2, offset=0.14, fontsize=7.5)
 
+    focus = closeup.get("method", "t")
     b = figure.add_subplot(1, 3, 2)
     ramp = colormaps["viridis"]
     locals_ = []
@@ -87,13 +105,13 @@ def fig_distortion(title, distortion, table, closeup, png, pdf, colored):
                label=f"level {entry['level']}: mean {np.nanmean(local):.2f}%")
     b.set_yscale("log")
     b.set_xlabel("facets sorted by local error (% of the facets)")
-    b.set_ylabel(f"local error $R^q(f)$ of t, {ERROR_UNIT}")
-    floor_t = floor.get((closeup["mesh"], "t"))
-    if floor_t is not None:
-        b.axhline(100 * floor_t, color="0.3", lw=0.9, ls=(0, (4, 3)),
-                  label=f"floor of t (global): {100 * floor_t:.2f}%")
-    b.set_title(f"(b) local error of t per level on {closeup['mesh']}")
-    b.legend(fontsize=7.5, loc="upper left")
+    b.set_ylabel(f"local error $R^q(f)$ of {METHOD_LABEL[focus]}, {ERROR_UNIT}")
+    own_floor = floor.get((closeup["mesh"], focus))
+    if own_floor is not None and not deterministic(focus):
+        b.axhline(100 * own_floor, color="0.3", lw=0.9, ls=(0, (4, 3)),
+                  label=f"floor of {METHOD_LABEL[focus]} (global): {100 * own_floor:.2f}%")
+    b.set_title(f"(b) local error of {METHOD_LABEL[focus]} per level on {closeup['mesh']}")
+    legend_below(b, columns=1, offset=0.14, fontsize=7.5)
 
     c = figure.add_subplot(1, 3, 3, projection="3d")
     last = closeup["levels"][-1]
@@ -110,8 +128,9 @@ def fig_distortion(title, distortion, table, closeup, png, pdf, colored):
                       colormap=ERROR_CMAP)
     mappable = draw_mesh(c, V, F, np.maximum(local, norm.vmin), norm, ERROR_CMAP)
     bar = figure.colorbar(mappable, ax=c, shrink=0.7, pad=0.05)
-    bar.set_label(f"local error of t, {ERROR_UNIT}")
-    c.set_title(f"(c) {closeup['mesh']}: local error of t on\n{where}", fontsize=10)
+    bar.set_label(f"local error of {METHOD_LABEL[focus]}, {ERROR_UNIT}")
+    c.set_title(f"(c) {closeup['mesh']}: local error of {METHOD_LABEL[focus]} on\n{where}",
+                fontsize=10)
     figure.suptitle(title)
     figure.tight_layout()
     save_figure(figure, png, pdf)

@@ -3,7 +3,7 @@
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from reports.style import METHOD_COLOR, METHOD_LABEL, figure_step, save_figure
+from reports.style import METHOD_COLOR, METHOD_LABEL, figure_step, legend_below, save_figure
 
 
 def fig_runtime(table, png, pdf):
@@ -16,7 +16,7 @@ def fig_runtime(table, png, pdf):
     png, pdf : str or Path
     """
     data = pd.read_csv(table)
-    figure, ax = plt.subplots(figsize=(7.5, 5))
+    figure, ax = plt.subplots(figsize=(7.5, 5.4))
     for method, rows in data.groupby("method", sort=False):
         ax.scatter(rows["facets"], rows["seconds_per_run"], s=14, alpha=0.7,
                    color=METHOD_COLOR[method],
@@ -27,7 +27,7 @@ def fig_runtime(table, png, pdf):
     ax.set_xlabel("facets of the mesh")
     ax.set_ylabel("seconds per run (one core, this machine)")
     ax.set_title("Run time of the estimators (timings, not deterministic)")
-    ax.legend(loc="upper left")
+    legend_below(ax, columns=1, offset=0.13)
     figure.tight_layout()
     save_figure(figure, png, pdf)
 

@@ -5,11 +5,14 @@ import numpy as np
 import pandas as pd
 
 from distortions import level_label
-from reports.style import METHOD_COLOR, METHOD_LABEL, figure_step, save_figure
+from reports.style import METHOD_COLOR, METHOD_LABEL, figure_step, linestyle, save_figure
 
 
 def fig_segmentation_parts(table, mesh, png, pdf):
     """Rand index against the ground-truth parts, one panel per distortion of ``mesh``.
+
+    Every method is drawn in its colour and line style; one legend for all panels, under
+    them.
 
     Parameters
     ----------
@@ -31,7 +34,7 @@ def fig_segmentation_parts(table, mesh, png, pdf):
         for method, group in data[data["distortion"] == distortion].groupby("method", sort=False):
             group = group.sort_values("level")
             ax.plot(group["level"], group["rand_index_parts"], marker="o",
-                    color=METHOD_COLOR[method], label=METHOD_LABEL[method])
+                    color=METHOD_COLOR[method], ls=linestyle(method), label=METHOD_LABEL[method])
             ax.axhline(clean.get(method, np.nan), color=METHOD_COLOR[method], ls="--", lw=0.8)
         if distortion in ("noise", "scaling", "simplification"):
             ax.set_xscale("log")
@@ -41,10 +44,15 @@ def fig_segmentation_parts(table, mesh, png, pdf):
         ax.set_axis_off()
     for ax in axes[:, 0]:
         ax.set_ylabel("Rand index against the parts")
-    axes[0, 0].legend(loc="lower left")
+    labelled = {}
+    for ax in axes.ravel():  # every method once, whichever panels it appears in
+        for handle, label in zip(*ax.get_legend_handles_labels()):
+            labelled.setdefault(label, handle)
     figure.suptitle(f"Segmentation of {mesh} against its ground-truth parts (Rand index over "
                     "facet pairs, 1 = the parts exactly; dashed: the clean mesh)")
     figure.tight_layout()
+    figure.legend(list(labelled.values()), list(labelled), loc="upper center",
+                  bbox_to_anchor=(0.5, 0.0), ncol=min(6, max(1, len(labelled))))
     save_figure(figure, png, pdf)
 
 

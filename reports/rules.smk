@@ -31,6 +31,7 @@ rule fig06_gallery:
         colored=[g["colored"] for g in GALLERY_PARAMS],
     params:
         meshes=GALLERY_PARAMS,
+        method=FOCUS,
         code=CODE["reports"],
     localrule: True
     log:
@@ -63,7 +64,7 @@ rule fig08_ellipsoids:
         png=_report("fig08_ellipsoids", "Accuracy and instability"),
         pdf="results/figures/fig08_ellipsoids.pdf",
     params:
-        methods=[m for m in ("t", "sdf") if m in METHODS],
+        methods=METHODS,
         code=CODE["reports"],
     localrule: True
     log:
@@ -161,7 +162,8 @@ rule fig16_remeshing:
     params:
         mesh=_REMESH_MESH,
         cases=REMESH_CASES,
-        shown={"distortion": _SHOWN["distortion"], "level": _SHOWN["level"]} if _SHOWN else {},
+        shown={"distortion": _SHOWN["distortion"], "level": _SHOWN["level"],
+               "method": FOCUS} if _SHOWN else {},
         code=CODE["reports"],
     localrule: True
     log:
