@@ -61,6 +61,16 @@ TOLERANCES = {
     "scaling_t": {"rtol": 0.0, "atol": 1e-6},
     "scaling_sdf": {"rtol": 0.0, "atol": 1e-6},
 }
+# The other estimators were not perturbed as above; each takes the tolerances of the one it
+# resembles in how float32 rays can move it: libigl's SDF and the ablation's delta_SDF with
+# CGAL's sampling cast cones of rays as delta_SDF does (grazing hits flip), the inscribed
+# sphere shrinks from one ray to a converged ball as t converges, and CGAL computes in double
+# precision with no float32 ray at all.
+for _metric in ("accuracy", "instability", "robustness", "scaling"):
+    TOLERANCES[f"{_metric}_libigl_sdf"] = TOLERANCES[f"{_metric}_sdf"]
+    TOLERANCES[f"{_metric}_inscribed_sphere"] = TOLERANCES[f"{_metric}_t"]
+    TOLERANCES[f"{_metric}_cgal_sdf"] = {"rtol": 1e-6, "atol": 1e-9}
+TOLERANCES["ablation_sdf_cgal_sampling"] = TOLERANCES["robustness_sdf"]
 
 
 def _libraries():

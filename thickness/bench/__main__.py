@@ -9,8 +9,10 @@ on 2 threads, it prints per mesh and method:
   is logged in a second run and cast again with nothing around the calls, in the same
   calls (single rays, 16-ray packets) on the same number of threads; ``in embree`` is
   ``bare s / core s``;
-- for delta_SDF, ``libigl s``: libigl's ``shape_diameter_function`` (Embree too) on the same
-  facet centroids with the same number of rays per facet.
+- for every other registered estimator (libigl's SDF, the inscribed sphere, CGAL's SDF:
+  :mod:`thickness.estimators`), ``core s`` is its wall time with its defaults and ``bare s``
+  is empty: its rays are not cast through our core. libigl's SDF and the inscribed sphere
+  use the threads they are given (libigl its own pool); CGAL's ``sdf_values`` runs on one.
 
 The numpy implementation the core replaced is gone; its results on the test meshes are kept
 in ``tests/data/numpy_path_seed0.npz``, which ``tests/test_thickness_core.py`` compares with
@@ -19,16 +21,12 @@ the core's.
 
 import argparse
 import os
-import time
 from pathlib import Path
-
-import numpy as np
 
 import analytic
 from meshes.load_mesh import load_mesh
 
-from .. import _core
-from ..facet_frames import facet_frames
+from .. import _core, estimators
 from ..ray_caster import RayCaster
 from ..robust import robust
 from ..sdf import sdf
@@ -60,18 +58,6 @@ def bare_seconds(V, F, estimator, threads, **parameters):
     return _core.replay_recorded(corners, threads)
 
 
-def libigl_sdf_seconds(V, F, rays):
-    """Wall time of libigl's Embree SDF from every facet centroid, ``rays`` rays each."""
-    import igl.embree
-
-    centroids, inward, _, _ = facet_frames(V, F, np.linalg.norm(np.ptp(V, axis=0)))
-    began = time.perf_counter()
-    igl.embree.shape_diameter_function(
-        np.asarray(V, np.float64), np.asarray(F, np.int64), centroids, -inward, rays
-    )
-    return time.perf_counter() - began
-
-
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m thickness.bench", description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -79,8 +65,8 @@ def main(argv=None):
     parser.add_argument("--threads", type=int, nargs="+", default=[2, 1])
     args = parser.parse_args(argv)
     meshes = bench_meshes()
-    header = (f"{'mesh':24} {'facets':>7} {'method':6} {'n':>7} {'k':>5} {'rays':>10} "
-              f"{'core s':>7} {'bare s':>7} {'in embree':>9} {'libigl s':>8}")
+    header = (f"{'mesh':24} {'facets':>7} {'method':16} {'n':>7} {'k':>5} {'rays':>10} "
+              f"{'core s':>7} {'bare s':>7} {'in embree':>9}")
     for threads in args.threads:
         os.environ["THICKNESS_THREADS"] = str(threads)
         print(f"\nthreads: {threads}")
@@ -90,14 +76,19 @@ def main(argv=None):
                 estimator = robust if method == "t" else sdf
                 _, info = estimator(V, F, seed=args.seed, return_info=True)
                 rays, bare = bare_seconds(V, F, estimator, threads, seed=args.seed)
-                libigl = f"{libigl_sdf_seconds(V, F, 31):.2f}" if method == "sdf" else "-"
                 print(
-                    f"{name:24} {len(F):>7} {method:6} {info['n']:>7} {info['k'] or '-'!s:>5} "
+                    f"{name:24} {len(F):>7} {method:16} {info['n']:>7} {info['k'] or '-'!s:>5} "
                     f"{rays:>10} {info['seconds']:>7.2f} {bare:>7.2f} "
-                    f"{bare / info['seconds']:>9.0%} {libigl:>8}",
+                    f"{bare / info['seconds']:>9.0%}",
                     flush=True,
                 )
-
+            for method in estimators.names():
+                if method in ("t", "sdf") or estimators.unavailable(method):
+                    continue
+                _, info = estimators.estimator(method).estimate(V, F, seed=args.seed,
+                                                                return_info=True)
+                print(f"{name:24} {len(F):>7} {method:16} {'-':>7} {'-':>5} {info['rays']:>10} "
+                      f"{info['seconds']:>7.2f} {'-':>7} {'-':>9}", flush=True)
 
 if __name__ == "__main__":
     main()
