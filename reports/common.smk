@@ -73,10 +73,10 @@ POSES = [{"mesh": m, "distortion": d, "level": l,
           "runs": {method: _pair(m, d, l, method) for method in METHODS}}
          for m, d, l in DISTORTED if d in _distortions.pose_distortions()]
 DISTORTION_FIGURES = {
-    "fig12_noise": ("noise", "Figure 12: robustness of t to uniform geometric noise along the normals"),
-    "fig13_smoothing": ("smoothing", "Figure 13: robustness of t to Taubin smoothing"),
-    "fig14_soup": ("soup", "Figure 14: robustness of t to triangle soup (disconnected, shrunk facets)"),
-    "fig15_simplification": ("simplification", "Figure 15: robustness of t to quadric-edge-collapse simplification"),
+    "fig12_noise": ("noise", "Figure 12: robustness to uniform geometric noise along the normals"),
+    "fig13_smoothing": ("smoothing", "Figure 13: robustness to Taubin smoothing"),
+    "fig14_soup": ("soup", "Figure 14: robustness to triangle soup (disconnected, shrunk facets)"),
+    "fig15_simplification": ("simplification", "Figure 15: robustness to quadric-edge-collapse simplification"),
 }
 DISTORTION_FIGURES = {k: v for k, v in DISTORTION_FIGURES.items() if _levels(_closeup(v[0])["mesh"], v[0])}
 _REMESH = [d for d in ("remeshing", "quad_remeshing") if any(x == d for _, x, _ in DISTORTED)]
