@@ -80,11 +80,15 @@ if (_GRID.get("mirror", True) and _GRID.get("lambda") and _GRID.get("mu")
           "turn does not map the mesh of (lambda, mu) onto that of (mu, lambda); every cell is "
           "computed", file=sys.stderr)
 
-# METHODS run in every experiment; ABLATION_VARIANTS only in the ablation (with the base
-# methods beside them); ESTIMATED is every method some job runs.
+# METHODS run in every experiment; ABLATION_VARIANTS only in the ablation, where delta_SDF,
+# t and each variant's base run beside them (ABLATION_METHODS, whether or not METHODS lists
+# them); ESTIMATED is every method some job runs.
 METHODS = list(config["methods"])
 ABLATION_VARIANTS = list(config["ablation"]["variants"])
-ESTIMATED = list(dict.fromkeys(METHODS + ABLATION_VARIANTS))
+ABLATION_METHODS = list(dict.fromkeys(
+    ["sdf", "t"] + [METHOD_CATALOG[v]["base"] for v in ABLATION_VARIANTS] + ABLATION_VARIANTS
+)) if ABLATION_VARIANTS else []
+ESTIMATED = list(dict.fromkeys(METHODS + ABLATION_METHODS))
 # A stage's jobs rerun when its code changes; the reference meshes also read and check files
 # with meshes/, so its code counts for them too.
 CODE = {stage: source_hash(ROOT / stage) for stage in

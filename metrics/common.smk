@@ -65,9 +65,6 @@ SCALING_ROWS = [
 ]
 # The ablation (config ablation): every variant and its base methods on the ablation's
 # distorted meshes, with their floors, and each variant's accuracy beside its base's.
-_ABLATION_METHODS = list(dict.fromkeys(
-    [m for m in ("sdf", "t") if m in METHOD_CATALOG]
-    + [METHOD_CATALOG[v]["base"] for v in ABLATION_VARIANTS] + ABLATION_VARIANTS))
 _GRID_DIAGONAL = [m for m, e in MESHES.items() if e.get("grid") and e["grid"][0] == e["grid"][1]]
 _ACCURACY_MESHES = config["ablation"].get("accuracy_meshes") or list(dict.fromkeys(
     [m for m in (config["figures"]["sphere"], config["figures"]["torus"]) if m in MESHES]
@@ -76,12 +73,12 @@ for _mesh in _ACCURACY_MESHES:
     if _mesh not in MESHES or MESHES[_mesh]["kind"] != "analytic":
         sys.exit(f"config error: config key ablation.accuracy_meshes: {_mesh!r} is not an "
                  "analytic mesh")
-ABLATION_ROWS = (_robustness_rows(ABLATION_DISTORTED, _ABLATION_METHODS) + [
+ABLATION_ROWS = (_robustness_rows(ABLATION_DISTORTED, ABLATION_METHODS) + [
     {"mesh": m, "distortion": "none", "level": "", "method": method, "seeds": "",
      "reference": _runs(_computed(m), "none", "", method), "truth": f"results/truth/{_computed(m)}.npy"}
-    for m in _ACCURACY_MESHES for method in _ABLATION_METHODS
+    for m in _ACCURACY_MESHES for method in ABLATION_METHODS
 ]) if ABLATION_VARIANTS else []
-ABLATION_BASES = {m: METHOD_CATALOG[m]["base"] for m in _ABLATION_METHODS}
+ABLATION_BASES = {m: METHOD_CATALOG[m]["base"] for m in ABLATION_METHODS}
 
 # One row per estimate job behind the tables above (a mirrored cell has no job of its own).
 _JOBS = {r["runs"]: (r["mesh"], r["distortion"], r["level"], r["method"])

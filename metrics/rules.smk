@@ -134,10 +134,12 @@ rule summary_table:
         robustness="results/tables/robustness.csv",
         scaling="results/tables/scaling.csv",
         meshes="results/tables/meshes.csv",
+        segmentation="results/tables/segmentation.csv",
     output:
         "results/tables/summary.csv",
     params:
         typical=TYPICAL,
+        noisy_segmentation=config["segmentation"]["figure"],
         grid=GRID,
         remeshing=config["figures"]["remeshing"],
         code=CODE["metrics"],

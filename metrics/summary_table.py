@@ -62,7 +62,7 @@ LABELS = {"sdf": "delta_SDF", "t": "t"}
 POSES = pose_distortions()
 
 def summary_table(accuracy, instability, robustness, scaling, typical, grid, remeshing, out,
-                  meshes=None):
+                  meshes=None, segmentation=None, noisy_segmentation=None):
     """Write ``summary.csv``.
 
     The time per mesh (SPEC section 9) is left out on purpose: timings differ from run to
@@ -87,6 +87,12 @@ def summary_table(accuracy, instability, robustness, scaling, typical, grid, rem
     meshes : str or Path, optional
         ``meshes.csv``, whose ``family`` column groups the rows (see :class:`Families`).
         Without it the meshes of ``accuracy.csv`` are analytic and every other is "real".
+    segmentation : str or Path, optional
+        ``segmentation.csv``: the segment counts of the noisy mesh of Figure 17 (the paper's
+        Section 5.4 verdict), with CGAL's own count of the same values in the note.
+    noisy_segmentation : dict, optional
+        ``{"mesh": name, "noise": level}``: that mesh and its noise level (the config's
+        ``segmentation.figure``).
 
     Returns
     -------
@@ -258,8 +264,7 @@ def summary_table(accuracy, instability, robustness, scaling, typical, grid, rem
             sca, np.max, column="relative_error"),
         family=scale_groups[0][1] if len(scale_groups) == 1 else ("all" if len(sca) else ""),
         our=list(dict.fromkeys(sca["mesh"])))
-    add("segmentation", "segmentation of a noisy (3%) elephant: segments", {}, unit="segments",
-        notes={m: "not reproduced: segmentation is outside this benchmark" for m in METHODS})
+    add_segmentation(add, fam, segmentation, noisy_segmentation)
     rows += ranking_rows(pd.read_csv(accuracy), pd.read_csv(instability), rob, fam)
     return write_table(rows, COLUMNS, out)
 
@@ -458,11 +463,49 @@ def _robust_down_to(simp, method):
     return ", ".join(items) if items else "not measured"
 
 
+def add_segmentation(add, families, segmentation, noisy):
+    """The rows of Section 5.4's verdict: segments of the noisy mesh of Figure 17 per method.
+
+    Parameters
+    ----------
+    add : callable
+        :func:`summary_table`'s row writer.
+    families : Families
+    segmentation : str or Path or None
+        ``segmentation.csv``.
+    noisy : dict or None
+        ``{"mesh": name, "noise": level}``.
+    """
+    rows = pd.DataFrame()
+    if segmentation is not None and noisy:
+        table = pd.read_csv(segmentation)
+        rows = table[(table["mesh"] == noisy["mesh"]) & (table["distortion"] == "noise")
+                     & np.isclose(table["level"], float(noisy["noise"]))]
+    if rows.empty:
+        add("segmentation", "segmentation of a noisy (3%) mesh: segments", {}, unit="segments",
+            notes={m: "not measured: no segmentation of the noisy mesh in this run"
+                   for m in METHODS})
+        return
+    by_method = rows.set_index("method")
+    values = {m: float(by_method.loc[m, "segments"]) for m in METHODS if m in by_method.index}
+    notes = {}
+    for method in METHODS:
+        if method in by_method.index and "cgal_segments" in by_method:
+            cgal = by_method.loc[method, "cgal_segments"]
+            notes[method] = (f"CGAL's own segmentation of the same values: {cgal:g} segments"
+                             if np.isfinite(cgal) else "CGAL's segmentation not run here")
+    mesh = noisy["mesh"]
+    add("segmentation",
+        f"segmentation of {mesh} with {float(noisy['noise']):.0%} noise: segments", values,
+        unit="segments", notes=notes, family=families.family(mesh), our=[mesh])
+
+
 def _main(snakemake):
     i = snakemake.input
     summary_table(i.accuracy, i.instability, i.robustness, i.scaling, snakemake.params.typical,
                   snakemake.params.grid, snakemake.params.remeshing, snakemake.output[0],
-                  meshes=i.meshes)
+                  meshes=i.meshes, segmentation=i.segmentation,
+                  noisy_segmentation=snakemake.params.noisy_segmentation)
 
 
 if "snakemake" in globals():

@@ -443,3 +443,23 @@ def test_a_run_of_one_estimator_ranks_it_alone(tmp_path):
     assert set(noise["method"]) == {"sdf", "t"}  # the paper's rows stay, sdf not measured
     assert noise.loc[noise["method"] == "sdf", "ours"].isna().all()
     assert noise.loc[noise["method"] == "t", "ours"].notna().all()
+
+
+def test_the_segmentation_rows_read_the_noisy_mesh_of_figure_17(tmp_path):
+    p = write_tables(tmp_path / "tables", True)
+    rows = [{"mesh": "fish", "distortion": "noise", "level": 0.03, "method": method,
+             "segments": segments, "cgal_segments": cgal}
+            for method, segments, cgal in (("sdf", 31, 31), ("t", 6, 6))]
+    rows.append({"mesh": "fish", "distortion": "none", "level": np.nan, "method": "t",
+                 "segments": 4, "cgal_segments": 4})
+    pd.DataFrame(rows).to_csv(tmp_path / "segmentation.csv", index=False)
+    summary = summary_table(p["accuracy"], p["instability"], p["robustness"], p["scaling"],
+                            p["typical"], GRID, "quad_remeshing", tmp_path / "summary.csv",
+                            meshes=p["meshes"], segmentation=tmp_path / "segmentation.csv",
+                            noisy_segmentation={"mesh": "fish", "noise": 0.03})
+    quantity = "segmentation of fish with 3% noise: segments"
+    sdf, t = _row(summary, quantity, "sdf"), _row(summary, quantity, "t")
+    assert (sdf["ours"], sdf["paper"], t["ours"], t["paper"]) == (31, "44 segments", 6,
+                                                                  "8 segments")
+    assert "CGAL's own segmentation of the same values: 6 segments" in t["note"]
+    assert t["comparable"] and t["family"] == "organic"

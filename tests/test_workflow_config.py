@@ -96,3 +96,8 @@ def test_the_whole_grid_is_computed_when_mirroring_is_off_or_inexact(tmp_path, g
     counts = {line.split()[0]: int(line.split()[1]) for line in done.stdout.splitlines()
               if len(line.split()) == 2 and line.split()[1].isdigit()}
     assert counts["estimate_reference"] == 5 * meshes  # the 5 registered estimators
+
+
+def test_a_run_of_t_alone_still_runs_the_ablations_delta_sdf(tmp_path):
+    done = dry_run(tmp_path, "methods: [t]\n", "--quiet", "rules")
+    assert done.returncode == 0, done.stderr[-2000:]
