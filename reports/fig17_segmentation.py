@@ -53,7 +53,8 @@ def fig17_segmentation(mesh, noise, cases, methods, png, pdf, colored=None):
     noisy = ", ".join(f"{counts['noisy', m]} from {METHOD_LABEL[m]}" for m in methods)
     figure.suptitle(f"Figure 17: segmentation of {mesh} with {100 * noise:g}% noise: {noisy}\n"
                     "(paper: 44 from " + r"$\delta_{SDF}$" + " against 8 from t on a noisy "
-                    "89k-facet elephant); colour = segment label modulo 20")
+                    "89k-facet elephant); segmented as CGAL 5.5's segmentation_from_sdf_values; "
+                    "colour = segment label modulo 20")
     save_figure(figure, png, pdf)
 
 

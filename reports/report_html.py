@@ -810,6 +810,19 @@ def _captions(t, names, families=None):
     return c
 
 
+def _against_cgal(seg):
+    """One sentence: which segmentation the figures show, and how it compares with CGAL's."""
+    which = ("Segmented by <code>segmentation.segment_by_thickness</code>, CGAL 5.5's "
+             "<code>segmentation_from_sdf_values</code> step for step. ")
+    if "rand_index_cgal" not in seg or not seg["rand_index_cgal"].notna().any():
+        return which + "CGAL's own segmentation was not run here (CGAL not built)."
+    compared = seg[seg["rand_index_cgal"].notna()]
+    same = int((compared["rand_index_cgal"] == 1.0).sum())
+    return (which + f"CGAL's own run on the same values gives the same segments on {same} of "
+            f"{len(compared)} segmentations (lowest Rand index against it: "
+            f"{compared['rand_index_cgal'].min():.4f}).")
+
+
 def _segmentation_captions(seg, names):
     """Captions of Figures 17, 18 and the parts figure, from ``segmentation.csv``."""
     c = {}
@@ -829,7 +842,7 @@ def _segmentation_captions(seg, names):
             f"segments from &delta;<sub>SDF</sub> and {count.get(('noisy', 't'))} from t "
             f"(clean mesh: {count.get(('clean', 'sdf'))} and {count.get(('clean', 't'))}); "
             "another mesh than the paper's, so compare the direction, not the counts. "
-            "Coloured PLYs: <code>results/colored/fig17_*.ply</code>.")
+            + _against_cgal(seg) + " Coloured PLYs: <code>results/colored/fig17_*.ply</code>.")
     items = []
     for distortion in ("smoothing", "simplification"):
         part = seg[seg["distortion"] == distortion]
@@ -851,7 +864,7 @@ def _segmentation_captions(seg, names):
             "about 2%, and both methods stay close under simplification. Measured: "
             + "; ".join(items) + ". Shapes of one thickness (the sphere, the torus) segment "
             "into one piece whatever the distortion, which pulls the median to 0: each mesh's "
-            "own curve is drawn too.")
+            "own curve is drawn too. " + _against_cgal(seg))
     parts = seg[seg["rand_index_parts"].notna()]
     if len(parts):
         base = parts[parts["distortion"] == "none"].groupby("method")["rand_index_parts"].min()

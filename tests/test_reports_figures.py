@@ -66,7 +66,7 @@ def test_figure_9_draws_every_seeded_method_and_names_the_deterministic_one(tmp_
     table, runs = _instability_inputs(tmp_path, METHODS)
     fig09.fig09_instability(table, "cigar", runs, "x.png", "x.pdf")
     figure = figures[0]
-    paper_a, paper_b, every = figure.axes[:3]
+    paper_a, _, every = figure.axes[:3]
     assert "global instability of $t$" in paper_a.get_xlabel()  # the paper's panels stay
     drawn = [c for c in every.collections if len(c.get_offsets())]
     colours = set().union(*(_colours(c) for c in drawn))

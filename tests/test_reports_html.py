@@ -248,7 +248,7 @@ def test_the_report_names_the_lowest_of_every_estimator_and_zero_by_construction
 
 def test_figure_captions_give_every_estimator_lowest_first(tmp_path):
     p = _with_summary(tmp_path)
-    figure, ax = plt.subplots()
+    figure, _ = plt.subplots()
     figure.savefig(tmp_path / "blank.png")
     plt.close(figure)
     out = tmp_path / "report.html"
@@ -302,3 +302,13 @@ def test_the_software_section_says_which_locks_and_versions_the_jobs_ran_under(t
     mixed = _job_locks(logs, "1" * 64)
     assert "v-does-not-hold" in mixed and "numpy 2.5.0, scipy 1.17.1 (1 jobs)" in mixed
     assert _job_locks(tmp_path / "none", "1" * 64) == "no job log names a lock"
+
+
+def test_the_segmentation_captions_say_which_segmentation_and_how_far_from_cgals():
+    from reports.report_html import _against_cgal
+
+    seg = pd.DataFrame({"rand_index_cgal": [1.0, 1.0, 0.97, np.nan]})
+    sentence = _against_cgal(seg)
+    assert "segment_by_thickness" in sentence
+    assert "same segments on 2 of 3 segmentations (lowest Rand index against it: 0.9700)" in sentence
+    assert "not run here" in _against_cgal(pd.DataFrame({"segments": [3]}))
