@@ -35,6 +35,7 @@ import pytest
 
 from analytic import articulated_figure
 from meshes.mesh_fingerprint import mesh_fingerprint
+from thickness import estimators
 
 from .smoke import TABLES, global_figures, run_smoke_tables
 
@@ -184,5 +185,8 @@ def test_smoke_seed_protocol(smoke_tables):
     floor = robustness[robustness["distortion"] == "floor"]
     # the benchmark meshes, and the articulated figure (distorted by its skeletal poses)
     assert set(floor["mesh"]) == {"sphere", "cigar", "figure"}
-    assert set(floor["method"]) == {"sdf", "t"}
-    assert (floor["value"] > 0).all() and (robustness["seeds"] == "independent").all()
+    assert set(floor["method"]) == set(estimators.names())
+    # a deterministic estimator's two seed sets give the same values: its floor is exactly 0
+    fixed = floor["method"].map(estimators.deterministic)
+    assert (floor.loc[~fixed, "value"] > 0).all() and (floor.loc[fixed, "value"] == 0).all()
+    assert (robustness["seeds"] == "independent").all()
