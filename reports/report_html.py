@@ -503,7 +503,12 @@ def _ranking_section(ranking):
             "has a value, in percent; lower is better, the lowest in <b>bold</b>. Click a row "
             "for its meshes and each estimator's rank, wins and floor. A deterministic "
             "estimator's instability is 0 by construction (the seed changes nothing) and is "
-            "not ranked; an estimator whose jobs did not run on a group of meshes reads "
+            "not ranked. Its R is not made larger by seed noise either, where a seeded "
+            "estimator's R under the independent-seed protocol contains its own floor (R "
+            "between two seed sets of the undistorted mesh, in each row's note): a "
+            "deterministic estimator that ranks first under a mild distortion may owe it to "
+            "that, so compare R with the floor before reading robustness into the rank. "
+            "An estimator whose jobs did not run on a group of meshes reads "
             "&ndash; there. From <code>summary.csv</code> (rows of kind "
             f"<code>{RANKING_KIND}</code>).</p><table class='ranking small'>{head}"
             f"{''.join(body)}</table>")
