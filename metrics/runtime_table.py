@@ -30,7 +30,9 @@ def runtime_table(rows, out):
         info = load_json(row["info"])
         bench = pd.read_csv(row["benchmark"], sep="\t")
         return {"facets": info["facets"], "q": info["q"], "n": info["n"],
-                "seconds_per_run": float(np.mean(info["seconds"])),
+                # a refused mesh (its reason in skipped.csv) has no run to time
+                "seconds_per_run": float(np.mean(info["seconds"])) if "seconds" in info
+                else np.nan,
                 "job_seconds": float(bench["s"].iloc[-1]),
                 "max_rss_mb": float(pd.to_numeric(bench["max_rss"], errors="coerce").iloc[-1])}
 
