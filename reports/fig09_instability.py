@@ -144,13 +144,16 @@ def _every_method(ax, pivot, methods, tag):
 
 
 def _groups(meshes, names):
-    """Group label -> meshes of ``names``: the collection, else the family, else "meshes"."""
+    """Group label -> meshes of ``names``: the family the config gives the mesh (analytic,
+    mechanical, organic, ...), else its collection, else "real" or "meshes"."""
     label = {}
     if meshes is not None:
         table = pd.read_csv(meshes, keep_default_na=False)
         for _, row in table.iterrows():
-            label[row["mesh"]] = (f"collection {row['collection']}" if row.get("collection")
-                                  else row.get("family") or "meshes")
+            family = row.get("family") or ""
+            label[row["mesh"]] = (family if family not in ("", "real") else
+                                  f"collection {row['collection']}" if row.get("collection")
+                                  else family or "meshes")
     groups = {}
     for name in names:
         groups.setdefault(label.get(name, "meshes"), []).append(name)

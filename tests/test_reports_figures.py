@@ -182,3 +182,14 @@ def test_figure_8_maps_every_method_and_colours_each_cell_by_the_most_accurate(t
     image = winners.images[0]
     colour = {mcolors.to_hex(image.cmap(image.norm(v))) for v in image.get_array().ravel()}
     assert colour == {METHOD_COLOR[m] for m in ("t", "libigl_sdf", "inscribed_sphere")}
+
+
+def test_figure_9_colours_meshes_by_family_then_collection(tmp_path):
+    from reports.fig09_instability import _groups
+
+    pd.DataFrame({"mesh": ["sphere", "db-a", "db-b", "x"],
+                  "family": ["analytic", "organic", "real", "real"],
+                  "collection": ["", "db", "db", ""]}).to_csv(tmp_path / "m.csv", index=False)
+    groups = _groups(tmp_path / "m.csv", ["sphere", "db-a", "db-b", "x"])
+    assert groups == {"analytic": ["sphere"], "organic": ["db-a"], "collection db": ["db-b"],
+                      "real": ["x"]}
