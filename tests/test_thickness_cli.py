@@ -114,3 +114,20 @@ def test_bad_input_exits_2_with_one_line(torus_file, tmp_path, content, args, me
     assert result.stderr.startswith("thickness: error:") and message in result.stderr
     assert "Traceback" not in result.stderr
     assert not (tmp_path / "x.txt").exists()
+
+
+def test_every_estimator_by_name_and_a_deterministic_one_computed_once(torus_file, tmp_path):
+    out = tmp_path / "all.csv"
+    done = _thickness(torus_file, "--method", "libigl_sdf,inscribed_sphere", "--runs", "3",
+                      "--out", out)
+    assert done.returncode == 0, done.stderr
+    lines = done.stdout.splitlines()
+    assert lines[0].startswith("libigl_sdf: 480 facets  43200 rays")  # 3 runs of 30 rays
+    assert lines[1].startswith("inscribed_sphere: 480 facets  480 rays")  # one run, one ray each
+    assert "global instability 0 by construction (deterministic: computed once)" in lines[1]
+    table = np.genfromtxt(out, delimiter=",", names=True)
+    assert table.dtype.names == ("libigl_sdf", "inscribed_sphere") and len(table) == 480
+    bad = _thickness(torus_file, "--method", "sdf,tt")
+    assert bad.returncode == 2
+    assert bad.stderr.strip() == ("thickness: error: --method: unknown estimator 'tt': choose "
+                                  "among sdf, t, libigl_sdf, inscribed_sphere, cgal_sdf, both or all")

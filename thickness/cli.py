@@ -176,11 +176,13 @@ def _estimate(method, V, F, args):
     estimate = estimators.estimator(method).estimate
     runs, infos = [], []
     seeds = range(args.seed, args.seed + args.runs)
-    for seed in tqdm(seeds, desc=f"{method}: runs", unit="run", disable=args.runs == 1):
+    if estimators.deterministic(method):  # every seed gives the same values: run it once
+        seeds = seeds[:1]
+    for seed in tqdm(seeds, desc=f"{method}: runs", unit="run", disable=len(seeds) == 1):
         values, info = estimate(V, F, seed=seed, return_info=True, **parameters)
         runs.append(values)
         infos.append(info)
-    runs = np.array(runs)
+    runs = np.array(runs if len(runs) == args.runs else runs * args.runs)
     mean = runs.mean(axis=0)
     instability = None
     if args.runs > 1:
@@ -204,7 +206,10 @@ def _summary(method, nf, info, values, instability, runs):
     if info.get("k") is not None:
         parts.append(f"n={info['n']} k={info['k']}")
     parts.append(f"{info['rays']} rays  {info['seconds']:.2f} s")
-    if runs > 1:
+    if runs > 1 and estimators.deterministic(method):
+        parts.append(f"{runs} runs, global instability 0 by construction (deterministic: "
+                     "computed once)")
+    elif runs > 1:
         parts.append(f"{runs} runs, global instability {100 * instability:.3f}%")
     parts.append(spread)
     missing = nf - len(finite)
