@@ -1,5 +1,7 @@
 """Plain, one-item-at-a-time versions of the estimators' batched steps, for the tests."""
 
+import warnings
+
 import numpy as np
 
 from thickness.tolerances import RAY_EPSILON
@@ -49,6 +51,29 @@ def outlier_robust_mean_sequential(lengths):
         median, spread = np.median(valid), np.std(valid)
         result.append(np.mean([x for x in valid if abs(x - median) <= spread]))
     return np.array(result)
+
+
+def outlier_robust_mean_numpy(lengths):
+    """The numpy rows δ_SDF's core replaced (commit 2daa3bb), for a bitwise comparison."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        median = np.nanmedian(lengths, axis=1, keepdims=True)
+        spread = np.nanstd(lengths, axis=1, keepdims=True)
+        kept = np.where(np.abs(lengths - median) <= spread, lengths, np.nan)
+        return np.nanmean(kept, axis=1)
+
+
+def mad_robust_mean_numpy(lengths, factor=1.5):
+    """CGAL's rule as the numpy rows δ_SDF's core replaced computed it (commit 2daa3bb)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", RuntimeWarning)
+        median = np.nanmedian(lengths, axis=1, keepdims=True)
+        deviation = np.abs(lengths - median)
+        mad = np.nanmedian(deviation, axis=1, keepdims=True)
+        kept = np.where(deviation <= factor * mad, lengths, np.nan)
+        total = np.nansum(kept, axis=1)
+        mean = total / np.count_nonzero(~np.isnan(kept), axis=1)
+        return np.where(total == 0.0, median[:, 0], mean)
 
 
 def mad_robust_mean_sequential(lengths, factor=1.5):

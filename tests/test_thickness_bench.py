@@ -1,8 +1,13 @@
-"""The benchmark's bare-Embree replay."""
+"""The benchmark: its bare-Embree replay, the scan meshes, the memory measurement."""
+
+import numpy as np
+import pytest
 
 import analytic
 from thickness import robust, sdf
+from thickness.bench import scan
 from thickness.bench.__main__ import bare_seconds
+from thickness.bench.peak_memory import peak_memory
 
 
 def test_the_replay_casts_every_ray_the_estimator_cast():
@@ -11,3 +16,26 @@ def test_the_replay_casts_every_ray_the_estimator_cast():
         _, info = estimator(V, F, seed=1, return_info=True, **parameters)
         rays, seconds = bare_seconds(V, F, estimator, 2, seed=1, **parameters)
         assert rays == info["rays"] > 0 and seconds > 0
+
+
+def test_the_peak_memory_of_a_call_counts_what_it_allocated():
+    size = 200 * 2**20
+    _, peak = peak_memory(lambda: np.ones(size // 8).sum())
+    assert 0.95 * size <= peak < 2 * size  # the array, give or take a few pages
+    _, small = peak_memory(lambda: sum(range(1000)))
+    assert small < 20 * 2**20
+
+
+def test_the_scan_levels_split_every_facet_into_four(shared_meshes):
+    V0, F0 = scan.subdivided_armadillo(0, shared_meshes)
+    V1, F1 = scan.subdivided_armadillo(1, shared_meshes)
+    assert (len(F0), len(F1)) == (29_170, 116_680)
+    np.testing.assert_allclose(V1.min(axis=0), V0.min(axis=0))  # midpoints: same extent
+    assert scan.bare_embreex_rate(V0, F0, threads=2) > 0
+
+
+def test_a_scan_row_is_measured_in_a_fresh_process(shared_meshes):
+    row = scan.measure_in_child(0, "sdf", 2)
+    assert row["facets"] == 29_170 and row["order"] == "Morton" and row["k"] is None
+    assert row["rays"] >= 29_170 * 31 and row["peak_bytes"] > 0
+    assert "29,170 sdf" in scan.format_row(row)

@@ -1,5 +1,6 @@
 """The ``thickness`` command line: outputs, summary, and one-line errors."""
 
+import re
 import subprocess
 import sys
 
@@ -42,7 +43,24 @@ def test_both_methods_write_values_and_colored_meshes(torus_file, tmp_path):
         mesh = trimesh.load(tmp_path / f"colored_{method}.ply", process=False)
         assert len(mesh.faces) == 480
         assert len(np.unique(mesh.visual.face_colors, axis=0)) > 5
-    assert "from" in lines[-1]  # the value range of the colour scale is printed
+    assert "from" in lines[-2]  # the value range of the colour scale is printed
+    assert re.fullmatch(r"done in \d+\.\d s, peak memory \d+ MB", lines[-1])
+    # progress for each stage, on stderr
+    assert "t: cone rounds" in result.stderr and "t: queries" in result.stderr
+    assert "sdf: facets cast" in result.stderr
+
+
+def test_a_mesh_too_large_for_the_memory_allowed_is_refused_before_any_work(torus_file, tmp_path):
+    out = tmp_path / "values.csv"
+    result = _thickness(torus_file, "--out", out, "--max-memory", "100M", *FAST)
+    assert result.returncode == 2 and not out.exists()
+    assert result.stderr.count("\n") == 1 and "t needs about" in result.stderr
+    assert "more than --max-memory 100 MB" in result.stderr
+    assert "cone rounds" not in result.stderr  # nothing was computed
+    bad = _thickness(torus_file, "--max-memory", "lots", *FAST)
+    assert bad.returncode == 2
+    assert bad.stderr.strip() == ("thickness: error: --max-memory must be a size such as 8G "
+                                  "or 500M, got 'lots'")
 
 
 def test_runs_average_seeds_and_print_the_instability(torus_file, tmp_path):

@@ -2,8 +2,11 @@
 
 ``tests/data/numpy_path_seed0.npz`` holds the results of the numpy implementation (commit
 941a7e7, the last before the core) at seed 0 on four meshes; the core must give the same
-arrays: bitwise for delta_SDF, within 1e-12 relative for t, whose sum of squared distances
-the numpy path added up block by block (pairwise) and the core adds up point by point. The
+arrays: within 1e-14 relative for delta_SDF, whose smoothing weights numpy's own AVX-512
+``exp`` computed and the core computes with the C library's (the two differ in the last bit
+for some arguments; δ_SDF before smoothing is bitwise numpy's, ``test_thickness_sdf``), and
+within 1e-12 relative for t, whose sum of squared distances the numpy path added up block by
+block (pairwise) and the core adds up point by point. The
 cone rays the core builds from numpy's draws give, bit for bit, the first hits of numpy's own
 directions, so the half-diameter cloud is numpy's too.
 """
@@ -53,7 +56,7 @@ def test_the_core_gives_the_numpy_paths_arrays(name, numpy_path, request):
         "t_vertex": robust(V, F, n_tilde=2e4, seed=1, normals="vertex", queries_in_cloud=False),
         "sdf": sdf(V, F, seed=0),
     }
-    np.testing.assert_array_equal(got["sdf"], expected["sdf"])
+    np.testing.assert_allclose(got["sdf"], expected["sdf"], rtol=1e-14, atol=0)
     for key in ("t", "t_vertex"):
         np.testing.assert_array_equal(np.isnan(got[key]), np.isnan(expected[key]))
         np.testing.assert_allclose(got[key], expected[key], rtol=1e-12, atol=0)

@@ -1,24 +1,41 @@
 """delta_SDF: its statistics against plain versions, and its values on analytic shapes."""
 
+import importlib
+
 import numpy as np
 import pytest
 from sequential_reference import (
     bilateral_pass_sequential,
+    mad_robust_mean_numpy,
     mad_robust_mean_sequential,
+    outlier_robust_mean_numpy,
     outlier_robust_mean_sequential,
 )
 
 import analytic
 import thickness
+from thickness import _core
 from thickness.cone_directions import GOLDEN_ANGLE, cone_directions, vogel_directions
 from thickness.facet_frames import tangent_frames
 from thickness.facet_neighbours import facet_neighbours
-from thickness.sdf import (
-    _bilateral_pass,
-    _fill_from_neighbours,
-    _mad_robust_mean,
-    _outlier_robust_mean,
-)
+from thickness.sdf import SPATIAL_WEIGHT
+
+# the module, which the function of the same name shadows as an attribute of the package
+SDF_MODULE = importlib.import_module("thickness.sdf")
+
+
+def _outlier_robust_mean(lengths):
+    return _core.sdf_robust_means(np.ascontiguousarray(lengths), False)
+
+
+def _mad_robust_mean(lengths):
+    return _core.sdf_robust_means(np.ascontiguousarray(lengths), True)
+
+
+def _fill_and_smooth(values, F, nv, iterations):
+    keep = np.ones(len(F), dtype=bool)
+    return _core.sdf_fill_and_smooth(values, np.asarray(F, dtype=np.int64), nv, keep, iterations,
+                                     float(SPATIAL_WEIGHT), 2)
 
 
 def test_outlier_robust_mean_equals_the_plain_loop():
@@ -29,16 +46,30 @@ def test_outlier_robust_mean_equals_the_plain_loop():
     np.testing.assert_allclose(
         _outlier_robust_mean(lengths), outlier_robust_mean_sequential(lengths), rtol=1e-14
     )
+    # and the numpy rows it replaced, bit for bit (numpy's pairwise sums and medians)
+    np.testing.assert_array_equal(_outlier_robust_mean(lengths), outlier_robust_mean_numpy(lengths))
 
 
 def test_bilateral_pass_equals_the_plain_loop():
     V, F = analytic.sphere(1.0, 9, 7)
     values = np.random.default_rng(2).uniform(0.5, 1.5, len(F))
     values[[0, 10]] = values[[1, 11]]  # some equal neighbours, one flat window
-    rows, cols = facet_neighbours(F, len(V))
     np.testing.assert_allclose(
-        _bilateral_pass(values, rows, cols), bilateral_pass_sequential(values, F), rtol=1e-14
+        _fill_and_smooth(values, F, len(V), 1), bilateral_pass_sequential(values, F), rtol=1e-14
     )
+
+
+def test_facet_neighbours_are_the_facets_sharing_a_vertex():
+    V, F = analytic.torus(2.0, 0.5, 9, 7)
+    V = V[np.random.default_rng(0).permutation(len(V))]  # any vertex order
+    keep = np.ones(len(F), dtype=bool)
+    keep[[3, 40]] = False
+    rows, cols = facet_neighbours(F, len(V), keep=keep)
+    expected = sorted(
+        (f, g) for f in range(len(F)) for g in range(len(F))
+        if f != g and keep[f] and keep[g] and set(F[f]) & set(F[g])
+    )
+    assert list(zip(rows.tolist(), cols.tolist())) == expected
 
 
 def test_a_regular_mesh_has_twelve_neighbours_per_facet():
@@ -49,10 +80,9 @@ def test_a_regular_mesh_has_twelve_neighbours_per_facet():
 
 def test_missing_values_are_filled_from_neighbours_ring_by_ring():
     V, F = analytic.sphere(1.0, 8, 6)
-    rows, cols = facet_neighbours(F, len(V))
     values = np.full(len(F), np.nan)
     values[0] = 2.0
-    filled = _fill_from_neighbours(values, rows, cols)
+    filled = _fill_and_smooth(values, F, len(V), 0)
     np.testing.assert_array_equal(filled, 2.0)
 
 
@@ -157,6 +187,7 @@ def test_mad_robust_mean_equals_the_plain_loop():
     lengths[9, :4], lengths[9, 4:] = [1.0, 2.0, 3.0, 10.0], np.nan  # even count
     expected = mad_robust_mean_sequential(lengths)
     np.testing.assert_allclose(_mad_robust_mean(lengths), expected, rtol=1e-14)
+    np.testing.assert_array_equal(_mad_robust_mean(lengths), mad_robust_mean_numpy(lengths))
     assert expected[8] == 1.0 and expected[9] == 2.0 and np.isnan(expected[5])
 
 
@@ -177,3 +208,34 @@ def test_the_defaults_are_spec_s_cone_and_deviation_rule():
         thickness.sdf(V, F, seed=2),
         thickness.sdf(V, F, seed=2, sampling="cone", outliers="deviation"),
     )
+
+
+@pytest.mark.parametrize("settings", [{}, {"sampling": "vogel", "outliers": "mad", "rays": 24}])
+def test_blocks_of_rays_and_their_order_leave_the_values_bit_for_bit(settings, monkeypatch):
+    # a noisy torus, so that rays miss, hit back faces and meet outliers
+    V, F = analytic.torus(2.0, 0.5, 20, 12)
+    V = V + np.random.default_rng(3).normal(0.0, 0.02, V.shape)
+    V[F[:20].reshape(-1)] *= 1.3  # a few facets folded, to be filled from neighbours
+    whole = thickness.sdf(V, F, seed=8, smoothing_iterations=0, **settings)
+    monkeypatch.setattr(SDF_MODULE, "BLOCK_RAYS", 7 * (settings.get("rays", 30) + 1) + 3)
+    done = []
+    blocks = thickness.sdf(V, F, seed=8, smoothing_iterations=0, progress=done.append, **settings)
+    unordered = thickness.sdf(V, F, seed=8, smoothing_iterations=0, coherent=False, **settings)
+    np.testing.assert_array_equal(blocks, whole)
+    np.testing.assert_array_equal(unordered, whole)
+    assert done[:2] == [7, 7] and sum(done) == len(F)
+    # one generator handed in is left where the unblocked draws would leave it
+    rng = np.random.default_rng(8)
+    thickness.sdf(V, F, seed=rng, **settings)
+    monkeypatch.setattr(SDF_MODULE, "BLOCK_RAYS", 1 << 22)
+    rng_whole = np.random.default_rng(8)
+    thickness.sdf(V, F, seed=rng_whole, **settings)
+    assert rng.random() == rng_whole.random()
+
+
+def test_a_generator_that_cannot_jump_ahead_draws_in_one_block(monkeypatch):
+    V, F = analytic.torus(2.0, 0.5, 20, 12)
+    monkeypatch.setattr(SDF_MODULE, "BLOCK_RAYS", 100)
+    a = thickness.sdf(V, F, seed=np.random.Generator(np.random.MT19937(5)))
+    monkeypatch.setattr(SDF_MODULE, "BLOCK_RAYS", 1 << 22)
+    np.testing.assert_array_equal(a, thickness.sdf(V, F, seed=np.random.Generator(np.random.MT19937(5))))

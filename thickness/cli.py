@@ -2,6 +2,7 @@
 
 import argparse
 import sys
+import time
 import warnings
 from pathlib import Path
 
@@ -12,6 +13,8 @@ from meshes import MeshError, load_mesh
 from pipeline import atomic_output
 
 from . import estimators
+from .bench.peak_memory import process_peak_bytes
+from .memory_needed import available_memory, format_size, memory_needed, parse_size
 from .write_colored_ply import write_colored_ply
 
 OUT_SUFFIXES = (".npy", ".csv")
@@ -41,6 +44,10 @@ def build_parser():
                         help="PLY coloured by thickness (viridis); with several methods, one "
                         "file per method named STEM_METHOD.ply (STEM_t.ply, STEM_sdf.ply)")
     parser.add_argument("--threads", type=int, help="ray-casting threads (default: every core)")
+    parser.add_argument("--max-memory", metavar="SIZE",
+                        help="refuse, before any work, a mesh whose estimate would need more "
+                        "memory than this (e.g. 8G, 500M; default: what the machine has "
+                        "available)")
     t = parser.add_argument_group("t (robust thickness) parameters, Table 3 defaults")
     t.add_argument("--n-tilde", type=float, default=1e5, help="normalised sampling size (1e5)")
     t.add_argument("--m", type=float, default=72, help="patch size in facets for k (72)")
@@ -128,17 +135,20 @@ def _run(args):
 
         os.environ["THICKNESS_THREADS"] = str(args.threads)
 
+    allowed = parse_size(args.max_memory) if args.max_memory is not None else available_memory()
+    began = time.perf_counter()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         V, F = load_mesh(args.mesh)
     for warning in caught:
         print(f"thickness: warning: {warning.message}", file=sys.stderr)
+    _check_memory(methods, F.shape[0], V.shape[0], allowed, args.max_memory is not None)
 
     results = {}
     for method in methods:
         mean, info, instability = _estimate(method, V, F, args)
         results[method] = mean
-        print(_summary(method, len(F), info, mean, instability, args.runs))
+        print(_summary(method, len(F), info, mean, instability, args.runs), flush=True)
 
     if args.out is not None:
         _write_values(args.out, results)
@@ -150,7 +160,23 @@ def _run(args):
                 path = path.with_name(f"{path.stem}_{method}{path.suffix}")
             low, high = write_colored_ply(path, V, F, values)
             print(f"wrote {path} (viridis, {method} from {low:.6g} to {high:.6g})")
+    print(f"done in {time.perf_counter() - began:.1f} s, peak memory "
+          f"{format_size(process_peak_bytes())}")
     return 0
+
+
+def _check_memory(methods, facets, vertices, allowed, given):
+    """Refuse a mesh whose estimates would need more memory than ``allowed`` bytes."""
+    if allowed is None:
+        return
+    method = max(methods, key=lambda m: memory_needed(m, facets, vertices))
+    needed = memory_needed(method, facets, vertices)
+    if needed > allowed:
+        limit = f"--max-memory {format_size(allowed)}" if given else (
+            f"the {format_size(allowed)} this machine has available")
+        raise ValueError(f"{method} needs about {format_size(needed)} for {facets:,} facets, "
+                         f"more than {limit}: simplify the mesh, or raise --max-memory if "
+                         "you know better")
 
 
 def _estimate(method, V, F, args):
@@ -178,8 +204,15 @@ def _estimate(method, V, F, args):
     seeds = range(args.seed, args.seed + args.runs)
     if estimators.deterministic(method):  # every seed gives the same values: run it once
         seeds = seeds[:1]
+    if method == "t":
+        parameters["progress"] = True
     for seed in tqdm(seeds, desc=f"{method}: runs", unit="run", disable=len(seeds) == 1):
-        values, info = estimate(V, F, seed=seed, return_info=True, **parameters)
+        if method == "sdf":
+            with tqdm(total=len(F), desc="sdf: facets cast", unit="facet") as bar:
+                values, info = estimate(V, F, seed=seed, return_info=True,
+                                        progress=bar.update, **parameters)
+        else:
+            values, info = estimate(V, F, seed=seed, return_info=True, **parameters)
         runs.append(values)
         infos.append(info)
     runs = np.array(runs if len(runs) == args.runs else runs * args.runs)

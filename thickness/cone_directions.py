@@ -34,10 +34,14 @@ def cone_directions(normals, rays, half_angle, rng, frames=None):
                           axis=1)
 
 
-def cone_draws(count, rays, half_angle, rng):
-    """The random numbers of ``count`` cones: ``lambda`` and ``theta``, each ``(count, rays)``."""
+def cone_draws(count, rays, half_angle, rng, theta_rng=None):
+    """The random numbers of ``count`` cones: ``lambda`` and ``theta``, each ``(count, rays)``.
+
+    Both come from ``rng``, ``lambda`` first, unless ``theta_rng`` is given for ``theta``
+    (δ_SDF draws a block of facets from two streams that stand where one call would be).
+    """
     lam = np.sqrt(rng.uniform(0.0, np.tan(np.radians(half_angle)) ** 2, size=(count, rays)))
-    theta = rng.uniform(0.0, 2.0 * np.pi, size=(count, rays))
+    theta = (rng if theta_rng is None else theta_rng).uniform(0.0, 2.0 * np.pi, size=(count, rays))
     return lam, theta
 
 

@@ -1,7 +1,9 @@
 """Facets sharing a vertex: the 1-ring facet neighbourhood of the SDF's smoothing."""
 
 import numpy as np
-import scipy.sparse
+
+from . import _core
+from .ray_caster import thread_count
 
 
 def facet_neighbours(F, nv, keep=None):
@@ -18,17 +20,10 @@ def facet_neighbours(F, nv, keep=None):
     Returns
     -------
     rows, cols : (npairs,) int64
-        Each unordered pair appears in both orders, sorted by ``rows``.
+        Each unordered pair appears in both orders, sorted by ``rows`` then ``cols``.
     """
-    nf = len(F)
-    keep = np.ones(nf, dtype=bool) if keep is None else np.asarray(keep, dtype=bool)
-    facets = np.repeat(np.arange(nf), 3)[np.repeat(keep, 3)]
-    vertices = F[keep].reshape(-1)
-    incidence = scipy.sparse.csr_matrix(
-        (np.ones(len(facets)), (facets, vertices)), shape=(nf, nv)
-    )
-    shared = (incidence @ incidence.T).tocoo()
-    off_diagonal = shared.row != shared.col
-    rows, cols = shared.row[off_diagonal], shared.col[off_diagonal]
-    order = np.lexsort((cols, rows))
-    return rows[order].astype(np.int64), cols[order].astype(np.int64)
+    F = np.ascontiguousarray(F, dtype=np.int64)
+    keep = np.ones(len(F), dtype=bool) if keep is None else np.ascontiguousarray(keep, dtype=bool)
+    offsets, cols = _core.facet_neighbours(F, int(nv), keep, thread_count())
+    rows = np.repeat(np.arange(len(F), dtype=np.int64), np.diff(offsets))
+    return rows, cols

@@ -6,7 +6,8 @@ from .cone_directions import cone_draws
 from .facet_frames import tangent_frames
 
 
-def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, iterations, rng):
+def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, iterations, rng,
+                         progress=None):
     """Project every sample inwards by half its adaptive-cone diameter.
 
     A first round of ``rays`` random rays plus the normal ray in a cone of half-opening
@@ -28,6 +29,8 @@ def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, i
     rays, cone_angle, step, tau, iterations
         As in :func:`thickness.robust`.
     rng : numpy.random.Generator
+    progress : callable, optional
+        Called with 1 after each round of cones.
 
     Returns
     -------
@@ -37,27 +40,30 @@ def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, i
         ``l_B`` per sample, ``inf`` where nothing was hit.
     """
 
+    N = np.ascontiguousarray(N, dtype=np.float64)
+    facets = np.ascontiguousarray(facets, dtype=np.int64)
     frames = tangent_frames(N)
-    P_local = caster.local(P)
+    P_local = np.ascontiguousarray(caster.local(P))
     # the normal ray is the same in every round: cast it once, compare it every round
     normal_length, _ = caster.first_hit_local(P_local, N, facets)
 
     def minimum_length(active, angle):
         lam, theta = cone_draws(len(active), rays, angle, rng)
-        shortest = caster.cone_minimum_local(
-            P_local[active], N[active], (frames[0][active], frames[1][active]), lam, theta,
-            facets[active],
-        )
+        shortest = caster.cone_minimum_local(P_local, N, frames, lam, theta, facets, active)
         return np.minimum(shortest, normal_length[active]) * caster.diagonal
 
     active = np.arange(len(P))
     diameter = minimum_length(active, cone_angle)
+    if progress is not None:
+        progress(1)
     angle = cone_angle
     for _ in range(iterations):
         if len(active) == 0:
             break
         angle -= step
         length = minimum_length(active, angle)
+        if progress is not None:
+            progress(1)
         with np.errstate(invalid="ignore"):
             variation = np.abs(diameter[active] - length) / diameter[active]
         going_on = ~(variation > tau)

@@ -43,6 +43,10 @@ class RayCaster:
     F : (nf, 3) int
     threads : int, optional
         Worker threads of the core. Default: :func:`thread_count`.
+    coherent : bool
+        Cast the cone stages' rays and run the searches in Morton order of their origins
+        (the default; same values, faster on meshes whose facet order is not spatially
+        coherent). False keeps the callers' order (for the benchmark).
 
     Attributes
     ----------
@@ -54,7 +58,7 @@ class RayCaster:
         The float32 triangles Embree holds, in local coordinates.
     """
 
-    def __init__(self, V, F, threads=None):
+    def __init__(self, V, F, threads=None, coherent=True):
         _load_core()
         V = np.asarray(V, dtype=np.float64)
         lower, upper = V.min(axis=0), V.max(axis=0)
@@ -93,6 +97,7 @@ class RayCaster:
             grazing_cosine=GRAZING_COSINE,
             max_recasts=MAX_RECASTS,
             threads=self.threads,
+            coherent=bool(coherent),
         )
 
     @property
@@ -154,7 +159,7 @@ class RayCaster:
         limit = np.full(count, UNLIMITED) if limit is None else _values(limit, count)
         return self.core.first_hit(origins, directions, ignore, limit)
 
-    def cone_minimum_local(self, origins, normals, frames, lam, theta, ignore):
+    def cone_minimum_local(self, origins, normals, frames, lam, theta, ignore, rows=None):
         """Shortest first hit (local length) of each origin's cone of rays, unlimited.
 
         The rays are those :func:`thickness.cone_directions.directions_from_draws` makes of
@@ -167,21 +172,60 @@ class RayCaster:
             Unit cone axes.
         frames : tuple of two (n, 3) float
             Their tangents ``(x, y)``.
-        lam, theta : (n, r) float
-            The draws of :func:`thickness.cone_directions.cone_draws`, ``r`` rays per origin.
+        lam, theta : (m, r) float
+            The draws of :func:`thickness.cone_directions.cone_draws`, ``r`` rays per cone.
         ignore : (n,) int
+        rows : (m,) int, optional
+            The origins to cast from (default: all, ``m = n``), read in place.
+
+        Returns
+        -------
+        (m,) float64
+            ``inf`` where every ray of the cone misses.
+        """
+        x, y = frames
+        origins = _rows(origins)
+        rows = np.arange(len(origins)) if rows is None else rows
+        return self.core.cone_minimum(
+            origins, _rows(normals), _rows(x), _rows(y),
+            np.ascontiguousarray(lam, dtype=np.float64),
+            np.ascontiguousarray(theta, dtype=np.float64),
+            _facets(ignore, len(origins)), np.ascontiguousarray(rows, dtype=np.int64),
+        )
+
+    def sdf_means_local(self, origins, normals, frames, lam, theta, facets, inward, outliers):
+        """The outlier-robust mean length (mesh units) of each facet's δ_SDF rays.
+
+        Facet ``i`` casts its normal ray and the rays :func:`thickness.cone_directions.
+        directions_from_draws` makes of its draws, built in the core one by one with the
+        same arithmetic; a ray counts when the facet it hits faces it (``inward`` holds every
+        facet's inward normal).
+
+        Parameters
+        ----------
+        origins : (n, 3) float
+            In local coordinates.
+        normals : (n, 3) float
+            Unit inward normals, the cone axes.
+        frames : tuple of two (n, 3) float
+        lam, theta : (n, r) float
+            The draws of the rays besides the normal one.
+        facets : (n,) int
+            The facet of each origin (its own hits are skipped).
+        inward : (nf, 3) float
+        outliers : {"deviation", "mad"}
 
         Returns
         -------
         (n,) float64
-            ``inf`` where every ray of the cone misses.
+            NaN where no ray counts.
         """
         x, y = frames
-        return self.core.cone_minimum(
+        return self.core.sdf_cone_means(
             _rows(origins), _rows(normals), _rows(x), _rows(y),
             np.ascontiguousarray(lam, dtype=np.float64),
             np.ascontiguousarray(theta, dtype=np.float64),
-            _facets(ignore, len(origins)),
+            _facets(facets, len(origins)), _rows(inward), self.diagonal, outliers == "mad",
         )
 
     def segments_clear_local(self, origins, offsets, ignore=None):

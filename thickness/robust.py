@@ -35,6 +35,7 @@ def robust(
     seed=0,
     return_info=False,
     progress=False,
+    coherent=True,
 ):
     """Robust thickness ``t`` at every query point, as a radius.
 
@@ -95,7 +96,11 @@ def robust(
     return_info : bool
         Also return a dict of counts and timings.
     progress : bool
-        Show a progress bar over the queries.
+        Show progress bars over the rounds of cones and over the queries.
+    coherent : bool
+        Cast the cones and run the searches in Morton order of their points (the default),
+        which keeps consecutive rays close in space on meshes whose facet order is not; False
+        keeps the samples' and queries' order. The values are the same.
 
     Returns
     -------
@@ -137,7 +142,7 @@ def robust(
             raise ValueError(f"{name} must be True or False, got {flag!r}")  # noqa: TRY004
     rng = np.random.default_rng(seed)
 
-    with RayCaster(V, F) as caster:
+    with RayCaster(V, F, coherent=coherent) as caster:
         b = caster.diagonal
         centroids, inward, areas, degenerate = facet_frames(V, F, b)
         query_points, query_facets, default_queries = _queries(queries, centroids, degenerate, len(F))
@@ -179,6 +184,8 @@ def robust(
         else:
             all_points, all_facets, all_normals = samples, sample_facets, sample_normals
         cones_began = time.perf_counter()
+        rounds = tqdm(total=iterations + 1, desc="t: cone rounds", unit="round",
+                      disable=not progress)
         D, diameter = half_diameter_points(
             caster,
             all_points,
@@ -190,7 +197,9 @@ def robust(
             tau=tau,
             iterations=iterations,
             rng=rng,
+            progress=rounds.update,
         )
+        rounds.close()
         seconds_cones = time.perf_counter() - cones_began
         has_point = ~np.isnan(D[:, 0])
         D = D[has_point]

@@ -1,25 +1,28 @@
 """delta_SDF: the original Shape Diameter Function, as the paper's baseline (SPEC section 4)."""
 
+import copy
 import time
-import warnings
 
 import numpy as np
 
+from . import _core
 from .check_input import check_count, check_input, check_range
-from .cone_directions import cone_directions, vogel_directions
-from .facet_frames import facet_frames
-from .facet_neighbours import facet_neighbours
+from .cone_directions import cone_draws, vogel_draws
+from .facet_frames import facet_frames, tangent_frames
 from .ray_caster import RayCaster
 
-SAMPLINGS = {"cone": cone_directions, "vogel": vogel_directions}
+SAMPLINGS = ("cone", "vogel")
 OUTLIER_RULES = ("deviation", "mad")
-# CGAL's outlier rule keeps the lengths within this many median absolute deviations of the
-# median (CGAL_NUMBER_OF_MAD in Surface_mesh_segmentation/internal/SDF_calculation.h)
-NUMBER_OF_MAD = 1.5
+#: Rays per block of facets cast together: bounds what δ_SDF holds besides the mesh (the
+#: draws of a block, 16 bytes a ray) whatever the mesh's size.
+BLOCK_RAYS = 1 << 22
+#: The spatial weight of a 1-ring neighbour in the bilateral smoothing,
+#: ``exp(-ring^2 / (2 sigma_s^2))`` with ring 1 and ``sigma_s = 1/2`` (SPEC section 4).
+SPATIAL_WEIGHT = np.exp(-1.0 / (2.0 * 0.5**2))
 
 
 def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, sampling="cone",
-        outliers="deviation", seed=0, return_info=False):
+        outliers="deviation", seed=0, return_info=False, progress=None, coherent=True):
     """Shape Diameter Function per facet, as a half-diameter (radius).
 
     From every facet centroid, ``rays`` random rays in the inward cone of half-opening
@@ -50,6 +53,12 @@ def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, sampling="con
     seed : int or numpy.random.Generator
     return_info : bool
         Also return a dict of counts and timings.
+    progress : callable, optional
+        Called with the number of facets done after each block of rays.
+    coherent : bool
+        Cast each block's rays in Morton order of their facets (the default), which keeps
+        consecutive rays close in space on meshes whose facet order is not; False casts
+        them in facet order. The values are the same.
 
     Returns
     -------
@@ -70,34 +79,31 @@ def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, sampling="con
     if outliers not in OUTLIER_RULES:
         raise ValueError(f"outliers must be one of {list(OUTLIER_RULES)}, not {outliers!r}")
     rng = np.random.default_rng(seed)
-    with RayCaster(V, F) as caster:
+    with RayCaster(V, F, coherent=coherent) as caster:
         centroids, inward, _, degenerate = facet_frames(V, F, caster.diagonal)
         cast_from = np.flatnonzero(~degenerate)
-        directions = SAMPLINGS[sampling](inward[cast_from], rays, cone_angle, rng)
+        means = np.empty(len(cast_from))
         rays_began = time.perf_counter()
-        per_facet = directions.shape[1]
-        length, hit = caster.first_hit(
-            np.repeat(centroids[cast_from], per_facet, axis=0),
-            directions.reshape(-1, 3),
-            np.repeat(cast_from, per_facet),
-        )
+        for start, stop, (lam, theta) in _blocks_of_draws(sampling, len(cast_from), rays,
+                                                          cone_angle, rng):
+            facets = cast_from[start:stop]
+            normals = inward[facets]
+            means[start:stop] = caster.sdf_means_local(
+                caster.local(centroids[facets]), normals, tangent_frames(normals), lam, theta,
+                facets, inward, outliers,
+            )
+            if progress is not None:
+                progress(stop - start)
         seconds_rays = time.perf_counter() - rays_began
         rays_cast = caster.rays_cast
 
-    # the hit facet must face the ray: its outward normal (minus its inward one) along the ray
-    facing = -np.einsum("ij,ij->i", inward[np.maximum(hit, 0)], directions.reshape(-1, 3))
-    valid = (hit >= 0) & (facing > 0)
-    lengths = np.where(valid, length, np.nan).reshape(-1, per_facet)
     raw = np.full(len(F), np.nan)
-    robust_mean = _outlier_robust_mean if outliers == "deviation" else _mad_robust_mean
-    raw[cast_from] = 0.5 * robust_mean(lengths)
-
-    rows, cols = facet_neighbours(F, len(V), keep=~degenerate)
-    missing_before = int(np.count_nonzero(np.isnan(raw[cast_from])))
-    values = _fill_from_neighbours(raw, rows, cols)
+    raw[cast_from] = 0.5 * means
+    missing_before = int(np.count_nonzero(np.isnan(means)))
+    values = _core.sdf_fill_and_smooth(raw, F, len(V), ~degenerate, int(smoothing_iterations),
+                                       float(SPATIAL_WEIGHT), caster.threads)
+    # smoothing keeps NaN where it is: what is NaN now was left unfilled
     unfilled = int(np.count_nonzero(np.isnan(values[cast_from])))
-    for _ in range(smoothing_iterations):
-        values = _bilateral_pass(values, rows, cols)
 
     if not return_info:
         return values
@@ -113,67 +119,40 @@ def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, sampling="con
     }
 
 
-def _outlier_robust_mean(lengths):
-    """Mean of each row's lengths within one standard deviation of the row's median."""
-    with warnings.catch_warnings():
-        # rows with no valid length are expected: they are filled from neighbours later
-        warnings.simplefilter("ignore", RuntimeWarning)
-        median = np.nanmedian(lengths, axis=1, keepdims=True)
-        spread = np.nanstd(lengths, axis=1, keepdims=True)
-        kept = np.where(np.abs(lengths - median) <= spread, lengths, np.nan)
-        return np.nanmean(kept, axis=1)
+def _blocks_of_draws(sampling, count, rays, cone_angle, rng):
+    """The draws of ``count`` facets' rays, block by block: ``(start, stop, (lam, theta))``.
 
-
-def _mad_robust_mean(lengths):
-    """CGAL's rule: the mean of each row's lengths within 1.5 MAD of the row's median.
-
-    The median absolute deviation is the median of ``|length - median|`` over the row's valid
-    lengths (both medians the mean of the two middle values of an even count, as CGAL's); a
-    row whose kept lengths sum to 0 gets its median, as in CGAL.
+    Each block holds the numbers that one call of the sampler for all ``count`` facets
+    would give rows ``start:stop`` (``lam`` and ``theta`` of the rays besides the normal
+    one), so the values do not depend on the block size: a block's stream is a copy of
+    ``rng`` advanced to where that call would draw it. Bit generators that cannot jump ahead
+    (all but numpy's PCG64 and PCG64DXSM) are drawn in one block. ``rng`` is left where
+    the one call would leave it.
     """
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)
-        median = np.nanmedian(lengths, axis=1, keepdims=True)
-        deviation = np.abs(lengths - median)
-        mad = np.nanmedian(deviation, axis=1, keepdims=True)
-        kept = np.where(deviation <= NUMBER_OF_MAD * mad, lengths, np.nan)
-        total = np.nansum(kept, axis=1)
-        mean = total / np.count_nonzero(~np.isnan(kept), axis=1)
-        return np.where(total == 0.0, median[:, 0], mean)
+    jumps = isinstance(rng.bit_generator, (np.random.PCG64, np.random.PCG64DXSM))
+    per_block = max(1, BLOCK_RAYS // (rays + 1)) if jumps else max(count, 1)
+    # draws per facet of each stream: cone draws lambda for every facet, then theta
+    per_facet = rays if sampling == "cone" else 1
+    for start in range(0, count, per_block):
+        stop = min(start + per_block, count)
+        if not jumps:
+            streams = (rng, rng)
+        else:
+            streams = (_advanced(rng, start * per_facet),
+                       _advanced(rng, (count + start) * per_facet))
+        if sampling == "cone":
+            lam, theta = cone_draws(stop - start, rays, cone_angle, streams[0], streams[1])
+        else:
+            lam, theta = vogel_draws(stop - start, rays, cone_angle, streams[0])
+            # ray 0 of the pattern lies on the axis: the normal ray, cast by the core
+            lam, theta = lam[:, 1:], theta[:, 1:]
+        yield start, stop, (lam, theta)
+    if jumps:
+        rng.bit_generator.advance((2 if sampling == "cone" else 1) * count * per_facet)
 
 
-def _fill_from_neighbours(values, rows, cols):
-    """Give every NaN facet the mean of its valid neighbours, ring after ring."""
-    values = values.copy()
-    while True:
-        missing = np.isnan(values)
-        known = ~missing[cols]
-        sums = np.bincount(rows[known], weights=values[cols[known]], minlength=len(values))
-        counts = np.bincount(rows[known], minlength=len(values))
-        reachable = missing & (counts > 0)
-        if not np.any(reachable):
-            return values
-        values[reachable] = sums[reachable] / counts[reachable]
-
-
-def _bilateral_pass(values, rows, cols):
-    """One bilateral smoothing pass over the 1-ring (SPEC section 4, step 5).
-
-    Spatial weight ``exp(-ring^2 / (2 sigma_s^2))`` with ``sigma_s = 1/2`` (ring 0 for the
-    facet itself, 1 for its neighbours); range weight ``exp(-d^2 / (2 sigma_r^2))`` with
-    ``sigma_r`` the root-mean-square of the differences ``d`` over the window (the facet
-    included, with d = 0). A window of equal values has sigma_r = 0 and range weights 1.
-    """
-    nf = len(values)
-    usable = ~np.isnan(values[rows]) & ~np.isnan(values[cols])
-    rows, cols = rows[usable], cols[usable]
-    difference = values[cols] - values[rows]
-    window = np.bincount(rows, minlength=nf) + 1
-    sigma_r2 = np.bincount(rows, weights=difference**2, minlength=nf) / window
-    spatial = np.exp(-1.0 / (2.0 * 0.5**2))
-    with np.errstate(divide="ignore", invalid="ignore"):
-        ratio = np.where(sigma_r2[rows] > 0, difference**2 / (2.0 * sigma_r2[rows]), 0.0)
-    weight = spatial * np.exp(-ratio)
-    numerator = values + np.bincount(rows, weights=weight * values[cols], minlength=nf)
-    denominator = 1.0 + np.bincount(rows, weights=weight, minlength=nf)
-    return numerator / denominator
+def _advanced(rng, draws):
+    """A generator standing ``draws`` 64-bit draws ahead of ``rng`` (which is not moved)."""
+    bit_generator = copy.deepcopy(rng.bit_generator)
+    bit_generator.advance(draws)
+    return np.random.Generator(bit_generator)

@@ -14,6 +14,12 @@ on 2 threads, it prints per mesh and method:
   is empty: its rays are not cast through our core. libigl's SDF and the inscribed sphere
   use the threads they are given (libigl its own pool); CGAL's ``sdf_values`` runs on one.
 
+With ``--scan LEVEL ...`` it measures the armadillo subdivided ``LEVEL`` times instead
+(:mod:`thickness.bench.scan`): per level and estimator, the wall time, rays per second over
+the whole run against bare embreex's random inward rays on the same mesh, and the peak
+memory beyond the mesh, each in a fresh process; ``--orders morton facet`` adds the rays
+cast in facet order (``coherent=False``) beside the default Morton order.
+
 The numpy implementation the core replaced is gone; its results on the test meshes are kept
 in ``tests/data/numpy_path_seed0.npz``, which ``tests/test_thickness_core.py`` compares with
 the core's.
@@ -27,6 +33,7 @@ import analytic
 from meshes.load_mesh import load_mesh
 
 from .. import _core, estimators
+from . import scan
 from ..ray_caster import RayCaster
 from ..robust import robust
 from ..sdf import sdf
@@ -63,7 +70,14 @@ def main(argv=None):
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--seed", type=int, default=0)
     parser.add_argument("--threads", type=int, nargs="+", default=[2, 1])
+    parser.add_argument("--scan", type=int, nargs="+", metavar="LEVEL",
+                        help="the subdivided armadillo at these levels (0: 29,170 facets; each "
+                        "level x4) instead of the test meshes")
+    parser.add_argument("--orders", nargs="+", choices=("morton", "facet"), default=["morton"],
+                        help="with --scan: the ray orders to measure (default morton)")
     args = parser.parse_args(argv)
+    if args.scan:
+        return _scan(args)
     meshes = bench_meshes()
     header = (f"{'mesh':24} {'facets':>7} {'method':16} {'n':>7} {'k':>5} {'rays':>10} "
               f"{'core s':>7} {'bare s':>7} {'in embree':>9}")
@@ -89,6 +103,19 @@ def main(argv=None):
                                                                 return_info=True)
                 print(f"{name:24} {len(F):>7} {method:16} {'-':>7} {'-':>5} {info['rays']:>10} "
                       f"{info['seconds']:>7.2f} {'-':>7} {'-':>9}", flush=True)
+
+def _scan(args):
+    for threads in args.threads:
+        print(f"\nthreads: {threads}  (ratio: M rays/s over embreex's on the same mesh; "
+              "peak: beyond the mesh)")
+        print(scan.HEADER, flush=True)
+        for level in args.scan:
+            for method in scan.ESTIMATORS:
+                for order in args.orders:
+                    row = scan.measure_in_child(level, method, threads, order == "morton",
+                                                args.seed)
+                    print(scan.format_row(row), flush=True)
+
 
 if __name__ == "__main__":
     main()

@@ -2,7 +2,7 @@
 //! `thickness.ray_caster.RayCaster` (float64 set-up, float32 rays, float64 plane distances),
 //! one ray at a time, so that both give the same bits.
 
-use crate::embree::{Ray, Ray16, Scene, Valid16, INVALID_ID};
+use crate::embree::{Ray, Ray16, RayHit16, Scene, Valid16, INVALID_ID};
 use std::cell::Cell;
 
 /// Embree's "no limit" ray length, in local (unit-diagonal) coordinates.
@@ -86,6 +86,20 @@ fn along(origin: &[f64; 3], direction: &[f64; 3], length: f64) -> [f64; 3] {
     ]
 }
 
+/// The float32 ray Embree casts for a float64 start, direction and length limit.
+#[inline]
+fn embree_ray(origin: &[f64; 3], direction: &[f64; 3], limit: f64) -> Ray {
+    Ray::new(
+        [origin[0] as f32, origin[1] as f32, origin[2] as f32],
+        [
+            direction[0] as f32,
+            direction[1] as f32,
+            direction[2] as f32,
+        ],
+        limit.min(UNLIMITED) as f32,
+    )
+}
+
 #[inline]
 fn sign32(x: f32) -> f32 {
     if x > 0.0 {
@@ -102,17 +116,22 @@ impl Caster {
     /// that facet's float64 plane (Embree's own float32 distance where the ray grazes it).
     #[inline]
     fn intersect(&self, origin: &[f64; 3], direction: &[f64; 3], limit: f64) -> (f64, i64) {
-        let ray = Ray::new(
-            [origin[0] as f32, origin[1] as f32, origin[2] as f32],
-            [
-                direction[0] as f32,
-                direction[1] as f32,
-                direction[2] as f32,
-            ],
-            limit.min(UNLIMITED) as f32,
-        );
+        let ray = embree_ray(origin, direction, limit);
         count_rays(1, 0);
         let (facet, tfar) = self.scene.intersect(&ray);
+        self.hit_length(origin, direction, limit, facet, tfar)
+    }
+
+    /// The length of a hit Embree reported (`facet`, at its distance `tfar`).
+    #[inline]
+    fn hit_length(
+        &self,
+        origin: &[f64; 3],
+        direction: &[f64; 3],
+        limit: f64,
+        facet: u32,
+        tfar: f32,
+    ) -> (f64, i64) {
         if facet == INVALID_ID {
             return (f64::INFINITY, -1);
         }
@@ -124,6 +143,44 @@ impl Caster {
         }
         let towards = self.facets.plane_offset[f] - dot64(origin, normal);
         ((towards / along).max(0.0).min(limit), facet as i64)
+    }
+
+    /// [`Caster::first_hit`] of up to 16 rays from one origin, unlimited, cast as one packet:
+    /// `hits[i]` receives ray `i`'s `(length, facet)`. A ray whose first hit is its own facet
+    /// (`ignore`) is settled by [`Caster::first_hit`] alone.
+    pub fn first_hits16(
+        &self,
+        origin: &[f64; 3],
+        directions: &[[f64; 3]],
+        ignore: i64,
+        hits: &mut [(f64, i64)],
+    ) {
+        let eps = self.tolerances.ray_epsilon;
+        let limit = UNLIMITED - eps;
+        let rays: Vec<Ray> = directions
+            .iter()
+            .map(|d| embree_ray(&along(origin, d, eps), d, limit))
+            .collect();
+        let (valid, mut packet) = RayHit16::new(&rays);
+        count_rays(rays.len() as u64, 0);
+        self.scene.intersect16(&valid, &mut packet);
+        for (lane, direction) in directions.iter().enumerate() {
+            let start = along(origin, direction, eps);
+            let (hit_at, facet) = self.hit_length(
+                &start,
+                direction,
+                limit,
+                packet.hit.prim_id[lane],
+                packet.ray.tfar[lane],
+            );
+            hits[lane] = if facet < 0 {
+                (f64::INFINITY, -1)
+            } else if facet != ignore {
+                (eps + hit_at, facet)
+            } else {
+                self.first_hit(origin, direction, ignore, UNLIMITED)
+            };
+        }
     }
 
     /// `RayCaster.first_hit_local` for one ray: distance and facet of the first hit past

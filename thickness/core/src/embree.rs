@@ -124,6 +124,56 @@ impl Ray16 {
     }
 }
 
+/// `RTCHit16`, structure of arrays, with room for Embree 4.4's optional `instPrimID` at its
+/// end (the fields read here sit at the same offsets either way).
+#[repr(C, align(64))]
+#[derive(Clone, Copy)]
+pub struct Hit16 {
+    pub ng_x: [f32; 16],
+    pub ng_y: [f32; 16],
+    pub ng_z: [f32; 16],
+    pub u: [f32; 16],
+    pub v: [f32; 16],
+    pub prim_id: [u32; 16],
+    pub geom_id: [u32; 16],
+    pub inst_id: [u32; 16],
+    pub _inst_prim_id: [u32; 16],
+}
+
+/// `RTCRayHit16`, which Embree requires 64-byte aligned.
+#[repr(C, align(64))]
+#[derive(Clone, Copy)]
+pub struct RayHit16 {
+    pub ray: Ray16,
+    pub hit: Hit16,
+}
+
+impl RayHit16 {
+    /// A packet of `rays` (at most 16), the other lanes invalid, every hit reset.
+    pub fn new(rays: &[Ray]) -> (Valid16, RayHit16) {
+        let mut valid = Valid16::default();
+        let mut packet = RayHit16 {
+            ray: Ray16::default(),
+            hit: Hit16 {
+                ng_x: [0.0; 16],
+                ng_y: [0.0; 16],
+                ng_z: [0.0; 16],
+                u: [0.0; 16],
+                v: [0.0; 16],
+                prim_id: [INVALID_ID; 16],
+                geom_id: [INVALID_ID; 16],
+                inst_id: [INVALID_ID; 16],
+                _inst_prim_id: [INVALID_ID; 16],
+            },
+        };
+        for (lane, ray) in rays.iter().enumerate() {
+            packet.ray.set(lane, ray);
+            valid.0[lane] = -1;
+        }
+        (valid, packet)
+    }
+}
+
 /// The valid mask of a 16-ray packet (-1 valid, 0 not), 64-byte aligned as Embree requires.
 #[repr(C, align(64))]
 #[derive(Clone, Copy, Default)]
@@ -149,6 +199,7 @@ struct Api {
     intersect1: unsafe extern "C" fn(Handle, *mut RayHit, *mut c_void),
     occluded1: unsafe extern "C" fn(Handle, *mut Ray, *mut c_void),
     occluded16: unsafe extern "C" fn(*const Valid16, Handle, *mut Ray16, *mut c_void),
+    intersect16: unsafe extern "C" fn(*const Valid16, Handle, *mut RayHit16, *mut c_void),
 }
 
 static API: OnceLock<Api> = OnceLock::new();
@@ -185,6 +236,7 @@ pub fn load(path: &str) -> Result<(), String> {
         intersect1: symbol!(b"rtcIntersect1"),
         occluded1: symbol!(b"rtcOccluded1"),
         occluded16: symbol!(b"rtcOccluded16"),
+        intersect16: symbol!(b"rtcIntersect16"),
         _library: library,
     };
     let _ = API.set(api);
@@ -298,6 +350,15 @@ impl Scene {
         query.tfar < 0.0
     }
 
+    /// First hits of the valid lanes of a packet: afterwards `hit.prim_id` is the facet hit
+    /// (`INVALID_ID` on a miss) and `ray.tfar` Embree's distance to it.
+    #[inline]
+    pub fn intersect16(&self, valid: &Valid16, packet: &mut RayHit16) {
+        record(|log| log.intersect_packets.push((*valid, *packet)));
+        // SAFETY: both are 64-byte aligned, as Embree requires; NULL arguments are defaults.
+        unsafe { (self.api.intersect16)(valid, self.scene, packet, std::ptr::null_mut()) };
+    }
+
     /// Occlusion of the valid lanes of a packet: afterwards `tfar` is `-inf` where occluded.
     #[inline]
     pub fn occluded16(&self, valid: &Valid16, rays: &mut Ray16) {
@@ -323,6 +384,7 @@ pub struct Log {
     pub intersect: Vec<Ray>,
     pub occluded: Vec<Ray>,
     pub packets: Vec<(Valid16, Ray16)>,
+    pub intersect_packets: Vec<(Valid16, RayHit16)>,
 }
 
 impl Log {
@@ -331,6 +393,11 @@ impl Log {
             + self.occluded.len()
             + self
                 .packets
+                .iter()
+                .map(|(valid, _)| valid.0.iter().filter(|&&v| v != 0).count())
+                .sum::<usize>()
+            + self
+                .intersect_packets
                 .iter()
                 .map(|(valid, _)| valid.0.iter().filter(|&&v| v != 0).count())
                 .sum::<usize>()
@@ -350,6 +417,13 @@ impl Log {
             let mut query = *rays;
             // SAFETY: as in `Scene::occluded16`.
             unsafe { (scene.api.occluded16)(valid, scene.scene, &mut query, std::ptr::null_mut()) };
+        }
+        for (valid, packet) in &self.intersect_packets {
+            let mut query = *packet;
+            // SAFETY: as in `Scene::intersect16`.
+            unsafe {
+                (scene.api.intersect16)(valid, scene.scene, &mut query, std::ptr::null_mut())
+            };
         }
     }
 }

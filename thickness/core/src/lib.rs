@@ -4,8 +4,10 @@
 
 mod caster;
 mod embree;
+mod morton;
 mod point_tree;
 mod robust_distance;
+mod sdf;
 
 use caster::{Caster as CoreCaster, Facets, Tolerances};
 use embree::Log;
@@ -14,6 +16,7 @@ use pyo3::exceptions::{PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 use rayon::prelude::*;
 use robust_distance::{robust_distance_one, Query, Scratch};
+use sdf::{MeanScratch, Outliers};
 use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::Mutex;
 use std::time::Instant;
@@ -77,6 +80,141 @@ fn cone_direction(n: &[f64; 3], x: &[f64; 3], y: &[f64; 3], lam: f64, theta: f64
     d.map(|v| v / norm)
 }
 
+/// `f(i)` for every `i` of `order`, computed in that order (`per_item` at a time per worker)
+/// and returned in index order: `result[i] = f(i)`.
+fn map_in_order<T, S, F>(
+    order: &[u32],
+    per_item: usize,
+    init: impl Fn() -> S + Sync + Send,
+    f: F,
+) -> Vec<T>
+where
+    T: Send + Copy + Default,
+    F: Fn(usize, &mut S) -> T + Sync + Send,
+{
+    let mut ordered = vec![T::default(); order.len()];
+    ordered
+        .par_chunks_mut(per_item.max(1))
+        .zip(order.par_chunks(per_item.max(1)))
+        .for_each_init(&init, |scratch, (values, indices)| {
+            for (value, &i) in values.iter_mut().zip(indices) {
+                *value = f(i as usize, scratch);
+            }
+        });
+    let mut result = vec![T::default(); order.len()];
+    for (value, &i) in ordered.into_iter().zip(order) {
+        result[i as usize] = value;
+    }
+    result
+}
+
+fn triangles(array: &PyReadonlyArray2<'_, i64>, vertex_count: usize) -> PyResult<Vec<[u32; 3]>> {
+    let view = array.as_array();
+    if view.shape()[1] != 3 {
+        return Err(PyValueError::new_err("triangles must have shape (nf, 3)"));
+    }
+    view.rows()
+        .into_iter()
+        .map(|r| {
+            let corner = |c: usize| {
+                u32::try_from(r[c])
+                    .ok()
+                    .filter(|&v| (v as usize) < vertex_count)
+                    .ok_or_else(|| {
+                        PyValueError::new_err("triangle corners must lie in [0, vertex_count)")
+                    })
+            };
+            Ok([corner(0)?, corner(1)?, corner(2)?])
+        })
+        .collect()
+}
+
+fn pool(threads: usize) -> PyResult<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(threads.max(1))
+        .build()
+        .map_err(|error| PyRuntimeError::new_err(error.to_string()))
+}
+
+/// The 1-ring facet neighbourhood (facets sharing a vertex) of the facets flagged in
+/// `keep`, as compressed rows: `(offsets (nf + 1,) i64, neighbours i64)`.
+#[pyfunction]
+fn facet_neighbours<'py>(
+    py: Python<'py>,
+    triangles_: PyReadonlyArray2<'py, i64>,
+    vertex_count: usize,
+    keep: PyReadonlyArray1<'py, bool>,
+    threads: usize,
+) -> PyResult<(Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<i64>>)> {
+    let triangles = triangles(&triangles_, vertex_count)?;
+    let keep = slice(&keep, "keep", triangles.len())?;
+    let pool = pool(threads)?;
+    let neighbours =
+        py.allow_threads(|| pool.install(|| sdf::facet_neighbours(&triangles, vertex_count, keep)));
+    Ok((
+        PyArray1::from_vec(py, neighbours.offsets.iter().map(|&o| o as i64).collect()),
+        PyArray1::from_vec(py, neighbours.facets.iter().map(|&f| f as i64).collect()),
+    ))
+}
+
+/// δ_SDF after its rays: facets with no value (NaN) filled from their neighbours ring after
+/// ring, then `iterations` bilateral passes over the 1-ring of the facets flagged in `keep`.
+#[pyfunction]
+#[allow(clippy::too_many_arguments)]
+fn sdf_fill_and_smooth<'py>(
+    py: Python<'py>,
+    raw: PyReadonlyArray1<'py, f64>,
+    triangles_: PyReadonlyArray2<'py, i64>,
+    vertex_count: usize,
+    keep: PyReadonlyArray1<'py, bool>,
+    iterations: usize,
+    spatial: f64,
+    threads: usize,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let triangles = triangles(&triangles_, vertex_count)?;
+    let nf = triangles.len();
+    let keep = slice(&keep, "keep", nf)?;
+    let mut values = slice(&raw, "raw", nf)?.to_vec();
+    let pool = pool(threads)?;
+    let values = py.allow_threads(|| {
+        pool.install(|| {
+            let neighbours = sdf::facet_neighbours(&triangles, vertex_count, keep);
+            drop(triangles);
+            sdf::fill_from_neighbours(&mut values, &neighbours);
+            for _ in 0..iterations {
+                values = sdf::bilateral_pass(&values, &neighbours, spatial);
+            }
+            values
+        })
+    });
+    Ok(PyArray1::from_vec(py, values))
+}
+
+/// The outlier-robust mean of each row of `lengths` (NaN: an invalid ray), as δ_SDF takes
+/// it (`mad`: CGAL's rule); for the tests of the rule itself.
+#[pyfunction]
+fn sdf_robust_means<'py>(
+    py: Python<'py>,
+    lengths: PyReadonlyArray2<'py, f64>,
+    mad: bool,
+) -> PyResult<Bound<'py, PyArray1<f64>>> {
+    let width = lengths.as_array().shape()[1].max(1);
+    let lengths = lengths
+        .as_slice()
+        .map_err(|_| PyValueError::new_err("lengths must be C-contiguous"))?;
+    let rule = if mad {
+        Outliers::Mad
+    } else {
+        Outliers::Deviation
+    };
+    let mut scratch = MeanScratch::default();
+    let means = lengths
+        .chunks(width)
+        .map(|row| sdf::robust_mean(row, rule, &mut scratch))
+        .collect();
+    Ok(PyArray1::from_vec(py, means))
+}
+
 /// Load Embree 4 from the shared library at `path`.
 #[pyfunction]
 fn load_embree(path: &str) -> PyResult<()> {
@@ -88,6 +226,8 @@ fn load_embree(path: &str) -> PyResult<()> {
 struct Caster {
     core: CoreCaster,
     pool: rayon::ThreadPool,
+    /// Cast the rays of the cone stages and the searches in Morton order of their origins.
+    coherent: bool,
     rays: AtomicU64,
     occlusion_rays: AtomicU64,
 }
@@ -118,7 +258,7 @@ impl Caster {
 #[pymethods]
 impl Caster {
     #[new]
-    #[pyo3(signature = (corners, plane_normal, plane_offset, normal32, corner32, clearance, *, ray_epsilon, grazing_cosine, max_recasts, threads))]
+    #[pyo3(signature = (corners, plane_normal, plane_offset, normal32, corner32, clearance, *, ray_epsilon, grazing_cosine, max_recasts, threads, coherent = true))]
     #[allow(clippy::too_many_arguments)]
     fn new(
         corners: PyReadonlyArray1<'_, f32>,
@@ -131,6 +271,7 @@ impl Caster {
         grazing_cosine: f64,
         max_recasts: usize,
         threads: usize,
+        coherent: bool,
     ) -> PyResult<Caster> {
         let corners = corners
             .as_slice()
@@ -157,10 +298,7 @@ impl Caster {
             ));
         }
         let scene = embree::Scene::new(corners).map_err(PyRuntimeError::new_err)?;
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(threads.max(1))
-            .build()
-            .map_err(|error| PyRuntimeError::new_err(error.to_string()))?;
+        let pool = pool(threads)?;
         let core = CoreCaster {
             scene,
             facets,
@@ -173,6 +311,7 @@ impl Caster {
         Ok(Caster {
             core,
             pool,
+            coherent,
             rays: AtomicU64::new(0),
             occlusion_rays: AtomicU64::new(0),
         })
@@ -230,11 +369,13 @@ impl Caster {
         ))
     }
 
-    /// The shortest first hit (local length) of each sample's cone of rays, no length limit.
+    /// The shortest first hit (local length) of the cones of the samples `rows`, unlimited.
     ///
-    /// Ray `j` of sample `i` is `n + lam (cos(theta) x + sin(theta) y)`, normalised, with
-    /// `lam[i, j]`, `theta[i, j]` and the frame `(n, x, y)` of sample `i`: the arithmetic of
-    /// `thickness.cone_directions.directions_from_draws`, step for step.
+    /// Ray `j` of sample `rows[i]` is `n + lam (cos(theta) x + sin(theta) y)`, normalised,
+    /// with `lam[i, j]`, `theta[i, j]` and the frame `(n, x, y)` of that sample: the
+    /// arithmetic of `thickness.cone_directions.directions_from_draws`, step for step. The
+    /// samples' arrays are read where they are (the rounds of Algorithm 2 cast fewer and
+    /// fewer of them), so no copy of them is made.
     #[allow(clippy::too_many_arguments)]
     fn cone_minimum<'py>(
         &self,
@@ -246,6 +387,85 @@ impl Caster {
         lam: PyReadonlyArray2<'py, f64>,
         theta: PyReadonlyArray2<'py, f64>,
         ignore: PyReadonlyArray1<'py, i64>,
+        rows: PyReadonlyArray1<'py, i64>,
+    ) -> PyResult<Bound<'py, PyArray1<f64>>> {
+        let origins = rows3(&origins, "origins")?;
+        let n = origins.len();
+        let frame = [
+            rows3(&normals, "normals")?,
+            rows3(&x, "x")?,
+            rows3(&y, "y")?,
+        ];
+        if frame.iter().any(|r| r.len() != n) {
+            return Err(PyValueError::new_err(
+                "normals, x and y must have one row per origin",
+            ));
+        }
+        let ignore = slice(&ignore, "ignore", n)?;
+        let rows = rows
+            .as_slice()
+            .map_err(|_| PyValueError::new_err("rows must be C-contiguous"))?;
+        if rows.iter().any(|&r| r < 0 || r as usize >= n) {
+            return Err(PyValueError::new_err("rows must index the origins"));
+        }
+        let m = rows.len();
+        let rays = lam.as_array().shape()[1];
+        if rays == 0 || theta.as_array().shape() != [m, rays] || lam.as_array().shape()[0] != m {
+            return Err(PyValueError::new_err(
+                "lam and theta must both have shape (len(rows), rays), rays >= 1",
+            ));
+        }
+        let contiguous = || PyValueError::new_err("lam and theta must be C-contiguous");
+        let lam = lam.as_slice().map_err(|_| contiguous())?;
+        let theta = theta.as_slice().map_err(|_| contiguous())?;
+        let per_item = (RAYS_PER_ITEM / rays).max(1);
+        let minimum = self.run(py, |core| {
+            let starts: Vec<[f64; 3]> = rows.iter().map(|&r| origins[r as usize]).collect();
+            let order = morton::cast_order(&starts, self.coherent);
+            drop(starts);
+            map_in_order(
+                &order,
+                per_item,
+                || (),
+                |i, _| {
+                    let sample = rows[i] as usize;
+                    let [normal, x, y] = [frame[0][sample], frame[1][sample], frame[2][sample]];
+                    (i * rays..(i + 1) * rays)
+                        .map(|ray| {
+                            let d = cone_direction(&normal, &x, &y, lam[ray], theta[ray]);
+                            core.first_hit(&origins[sample], &d, ignore[sample], 1e30).0
+                        })
+                        .fold(f64::INFINITY, f64::min)
+                },
+            )
+        });
+        Ok(PyArray1::from_vec(py, minimum))
+    }
+
+    /// δ_SDF's rays of a block of facets and the outlier-robust mean of each facet's lengths
+    /// (in the mesh's units: local lengths times `diagonal`).
+    ///
+    /// Facet `i` casts from `origins[i]` (local coordinates) its inward normal `normals[i]`,
+    /// then `n + lam (cos(theta) x + sin(theta) y)`, normalised, for each of its draws
+    /// `lam[i, j]`, `theta[i, j]` (`thickness.cone_directions.directions_from_draws`, step
+    /// for step), skipping its own facet `facets[i]`. A ray counts when it hits a facet whose
+    /// inward normal (`inward`, per facet of the mesh) points against it. `mad`: CGAL's
+    /// outlier rule instead of SPEC's. No per-ray array is held: each facet's lengths live in
+    /// a buffer of its worker.
+    #[allow(clippy::too_many_arguments)]
+    fn sdf_cone_means<'py>(
+        &self,
+        py: Python<'py>,
+        origins: PyReadonlyArray2<'py, f64>,
+        normals: PyReadonlyArray2<'py, f64>,
+        x: PyReadonlyArray2<'py, f64>,
+        y: PyReadonlyArray2<'py, f64>,
+        lam: PyReadonlyArray2<'py, f64>,
+        theta: PyReadonlyArray2<'py, f64>,
+        facets: PyReadonlyArray1<'py, i64>,
+        inward: PyReadonlyArray2<'py, f64>,
+        diagonal: f64,
+        mad: bool,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let origins = rows3(&origins, "origins")?;
         let n = origins.len();
@@ -260,35 +480,65 @@ impl Caster {
             ));
         }
         let rays = lam.as_array().shape()[1];
-        if rays == 0 || theta.as_array().shape() != [n, rays] || lam.as_array().shape()[0] != n {
+        if theta.as_array().shape() != [n, rays] || lam.as_array().shape()[0] != n {
             return Err(PyValueError::new_err(
-                "lam and theta must both have shape (n, rays), rays >= 1",
+                "lam and theta must both have shape (n, rays)",
             ));
         }
         let contiguous = || PyValueError::new_err("lam and theta must be C-contiguous");
         let lam = lam.as_slice().map_err(|_| contiguous())?;
         let theta = theta.as_slice().map_err(|_| contiguous())?;
-        let ignore = slice(&ignore, "ignore", n)?;
-        let mut minimum = vec![0.0; n];
-        let per_item = (RAYS_PER_ITEM / rays).max(1);
-        self.run(py, |core| {
-            minimum
-                .par_chunks_mut(per_item)
-                .enumerate()
-                .for_each(|(item, values)| {
-                    for (i, value) in values.iter_mut().enumerate() {
-                        let sample = item * per_item + i;
-                        let [normal, x, y] = [frame[0][sample], frame[1][sample], frame[2][sample]];
-                        *value = (sample * rays..(sample + 1) * rays)
-                            .map(|ray| {
-                                let d = cone_direction(&normal, &x, &y, lam[ray], theta[ray]);
-                                core.first_hit(&origins[sample], &d, ignore[sample], 1e30).0
-                            })
-                            .fold(f64::INFINITY, f64::min);
+        let facets = slice(&facets, "facets", n)?;
+        let inward = rows3(&inward, "inward")?;
+        if facets.iter().any(|&f| f < 0 || f as usize >= inward.len()) {
+            return Err(PyValueError::new_err(
+                "facets must index the rows of inward",
+            ));
+        }
+        let rule = if mad {
+            Outliers::Mad
+        } else {
+            Outliers::Deviation
+        };
+        let per_item = (RAYS_PER_ITEM / (rays + 1)).max(1);
+        let means = self.run(py, |core| {
+            let order = morton::cast_order(origins, self.coherent);
+            let init = || (Vec::new(), Vec::new(), Vec::new(), MeanScratch::default());
+            map_in_order(
+                &order,
+                per_item,
+                init,
+                |i, (directions, hits, lengths, scratch)| {
+                    let [normal, x, y] = [frame[0][i], frame[1][i], frame[2][i]];
+                    directions.clear();
+                    directions.push(normal);
+                    directions.extend(
+                        (i * rays..(i + 1) * rays)
+                            .map(|draw| cone_direction(&normal, &x, &y, lam[draw], theta[draw])),
+                    );
+                    // the rays of one origin go to Embree 16 at a time: they start together
+                    hits.resize(directions.len(), (0.0, 0i64));
+                    for (packet, out) in directions.chunks(16).zip(hits.chunks_mut(16)) {
+                        core.first_hits16(&origins[i], packet, facets[i], out);
                     }
-                });
+                    lengths.clear();
+                    lengths.extend(directions.iter().zip(hits.iter()).map(
+                        |(direction, &(length, hit))| {
+                            // the hit facet must face the ray: its inward normal against the ray
+                            let valid =
+                                hit >= 0 && -caster::dot64(&inward[hit as usize], direction) > 0.0;
+                            if valid {
+                                length * diagonal
+                            } else {
+                                f64::NAN
+                            }
+                        },
+                    ));
+                    sdf::robust_mean(lengths, rule, scratch)
+                },
+            )
         });
-        Ok(PyArray1::from_vec(py, minimum))
+        Ok(PyArray1::from_vec(py, means))
     }
 
     /// Whether each open segment `(o, o + offset)` is clear of the surface, but for the
@@ -350,25 +600,21 @@ impl Caster {
         let facets = slice(&facets, "facets", nq)?;
         let bound = slice(&bound, "bound", nq)?;
         let tree = &tree.tree;
-        let mut sums = vec![0.0; nq];
-        let mut counts = vec![0i64; nq];
-        self.run(py, |core| {
-            sums.par_iter_mut()
-                .zip(counts.par_iter_mut())
-                .enumerate()
-                .with_max_len(64)
-                .for_each_init(Scratch::default, |scratch, (i, (sum, count))| {
-                    let query = Query {
-                        point: points[i],
-                        normal: normals[i],
-                        facet: facets[i],
-                        bound_squared: bound[i] * bound[i],
-                    };
-                    let (total, visible) =
-                        robust_distance_one(core, tree, &query, k, d_max * d_max, scratch);
-                    (*sum, *count) = (total, visible as i64);
-                });
+        let results = self.run(py, |core| {
+            let order = morton::cast_order(points, self.coherent);
+            map_in_order(&order, 64, Scratch::default, |i, scratch| {
+                let query = Query {
+                    point: points[i],
+                    normal: normals[i],
+                    facet: facets[i],
+                    bound_squared: bound[i] * bound[i],
+                };
+                let (total, visible) =
+                    robust_distance_one(core, tree, &query, k, d_max * d_max, scratch);
+                (total, visible as i64)
+            })
         });
+        let (sums, counts): (Vec<f64>, Vec<i64>) = results.into_iter().unzip();
         Ok((PyArray1::from_vec(py, sums), PyArray1::from_vec(py, counts)))
     }
 }
@@ -478,6 +724,9 @@ fn _core(module: &Bound<'_, PyModule>) -> PyResult<()> {
     module.add_function(wrap_pyfunction!(load_embree, module)?)?;
     module.add_function(wrap_pyfunction!(set_recording, module)?)?;
     module.add_function(wrap_pyfunction!(replay_recorded, module)?)?;
+    module.add_function(wrap_pyfunction!(facet_neighbours, module)?)?;
+    module.add_function(wrap_pyfunction!(sdf_fill_and_smooth, module)?)?;
+    module.add_function(wrap_pyfunction!(sdf_robust_means, module)?)?;
     module.add_class::<Caster>()?;
     module.add_class::<PointTree>()?;
     // an editable install once built the core unoptimised, three to four times slower

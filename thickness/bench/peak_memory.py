@@ -1,0 +1,42 @@
+"""Peak memory of a call beyond what the process held before it (Linux)."""
+
+import gc
+import resource
+from pathlib import Path
+
+_STATUS = Path("/proc/self/status")
+
+
+def _status_kib(field):
+    for line in _STATUS.read_text().splitlines():
+        if line.startswith(field + ":"):
+            return int(line.split()[1])
+    raise OSError(f"{_STATUS} has no {field}")
+
+
+def peak_memory(call):
+    """Run ``call()`` and return ``(its result, peak bytes beyond the resident set before)``.
+
+    The kernel's high-water mark of the resident set is reset before the call (writing 5 to
+    ``/proc/self/clear_refs``), so the peak is the call's own, Embree's and the core's
+    allocations included (which Python's ``tracemalloc`` does not see). Where that file
+    cannot be written, the process's lifetime peak is used, an upper bound. A child process
+    the call waits for (CGAL's tool) counts with its own peak when that is larger.
+    """
+    gc.collect()
+    try:
+        Path("/proc/self/clear_refs").write_text("5")
+        before = _status_kib("VmRSS")
+        result = call()
+        peak = _status_kib("VmHWM")
+    except OSError:
+        before = 0
+        result = call()
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
+    return result, max(peak - before, children, 0) * 1024
+
+
+def process_peak_bytes():
+    """The process's peak resident set so far, in bytes (Linux reports KiB)."""
+    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024

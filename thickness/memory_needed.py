@@ -1,0 +1,54 @@
+"""The memory an estimator needs on a mesh, to refuse a mesh that cannot fit before any work."""
+
+from pathlib import Path
+
+#: Peak bytes per facet beyond the mesh, measured with :func:`thickness.bench.peak_memory.
+#: peak_memory` on the subdivided armadillo (``python -m thickness.bench --scan``; the
+#: largest of 117k, 467k and 1.87M facets: δ_SDF 584, t 759, libigl 254, the inscribed
+#: sphere 635, CGAL's tool 1,219 at 117k), rounded up by about a quarter.
+BYTES_PER_FACET = {"sdf": 750, "t": 950, "libigl_sdf": 350, "inscribed_sphere": 800,
+                   "cgal_sdf": 1600}
+#: Bytes per facet for an estimator measured nowhere: a generous bound.
+UNMEASURED_BYTES_PER_FACET = 4000
+#: What the command holds whatever the mesh: the interpreter and its libraries (150 MB with
+#: the fish loaded, measured), δ_SDF's block of draws (64 MB).
+FIXED_BYTES = 250 * 2**20
+
+_UNITS = {"": 1, "K": 2**10, "M": 2**20, "G": 2**30, "T": 2**40}
+
+
+def memory_needed(method, facets, vertices):
+    """Bytes the command needs to run ``method`` on a mesh of this size (an upper estimate):
+    the mesh itself (float64 vertices, int64 facets), what ``method`` holds beyond it, and
+    :data:`FIXED_BYTES`."""
+    mesh = 24 * int(vertices) + 24 * int(facets)
+    return FIXED_BYTES + mesh + BYTES_PER_FACET.get(method, UNMEASURED_BYTES_PER_FACET) * int(facets)
+
+
+def parse_size(given):
+    """Bytes in ``given``: a number with an optional unit K, M, G or T (powers of 1024)."""
+    text = str(given).strip().upper().removesuffix("B")
+    unit = text[-1:] if text[-1:] in _UNITS else ""
+    try:
+        value = float(text[: len(text) - len(unit)])
+    except ValueError:
+        raise ValueError(f"--max-memory must be a size such as 8G or 500M, got {given!r}") from None
+    if not value > 0:
+        raise ValueError(f"--max-memory must be positive, got {given!r}")
+    return int(value * _UNITS[unit])
+
+
+def available_memory():
+    """Bytes the machine can give now (``MemAvailable`` of ``/proc/meminfo``), else None."""
+    try:
+        for line in Path("/proc/meminfo").read_text().splitlines():
+            if line.startswith("MemAvailable:"):
+                return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    return None
+
+
+def format_size(size):
+    """``size`` bytes as GB or MB, for messages."""
+    return f"{size / 2**30:.1f} GB" if size >= 2**30 else f"{size / 2**20:.0f} MB"
