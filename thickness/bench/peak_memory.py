@@ -21,9 +21,12 @@ def peak_memory(call):
     ``/proc/self/clear_refs``), so the peak is the call's own, Embree's and the core's
     allocations included (which Python's ``tracemalloc`` does not see). Where that file
     cannot be written, the process's lifetime peak is used, an upper bound. A child process
-    the call waits for (CGAL's tool) counts with its own peak when that is larger.
+    the call waits for (CGAL's tool) counts with its own peak when that is larger, and when
+    it exceeds every earlier child's (the kernel keeps only the largest): exact in a fresh
+    process, as the benchmark measures.
     """
     gc.collect()
+    children_before = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
     try:
         Path("/proc/self/clear_refs").write_text("5")
         before = _status_kib("VmRSS")
@@ -34,7 +37,8 @@ def peak_memory(call):
         result = call()
         peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     children = resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss
-    return result, max(peak - before, children, 0) * 1024
+    child_peak = children if children > children_before else 0
+    return result, max(peak - before, child_peak, 0) * 1024
 
 
 def process_peak_bytes():
