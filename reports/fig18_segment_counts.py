@@ -56,7 +56,7 @@ def fig18_segment_counts(table, meshes, distortions, png, pdf):
         ax.set_xlabel(level_label(distortion))
         ax.set_ylabel("relative change of the number of segments (%)")
         ax.set_title(f"{distortion}: median (thick) and each mesh (thin, markers)")
-        legend_below(ax, columns=2, offset=0.14, fontsize=7.5)
+        legend_below(ax, columns=2, offset=0.2, fontsize=7.5)  # clear of the x label
     figure.suptitle("Figure 18: variation of the number of segments (paper: about 2% for t "
                     "after 50 smoothing iterations; both close under simplification);\n"
                     "segmented as CGAL 5.5's segmentation_from_sdf_values")
