@@ -1,7 +1,6 @@
 """The benchmark: its bare-Embree replay, the scan meshes, the memory measurement."""
 
 import numpy as np
-import pytest
 
 import analytic
 from thickness import robust, sdf

@@ -33,10 +33,10 @@ import analytic
 from meshes.load_mesh import load_mesh
 
 from .. import _core, estimators
-from . import scan
 from ..ray_caster import RayCaster
 from ..robust import robust
 from ..sdf import sdf
+from . import scan
 
 SHARED_MESHES = Path(__file__).resolve().parents[3] / "shared" / "meshes"
 REAL_MESHES = ("armadillo.obj", "lion_pose0.obj", "lion_pose1.obj", "lion_pose2.obj")
