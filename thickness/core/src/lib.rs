@@ -215,6 +215,43 @@ fn sdf_robust_means<'py>(
     Ok(PyArray1::from_vec(py, means))
 }
 
+/// The frames `(normals, x, y)` of `n` origins, each `(n, 3)`.
+fn frames<'a>(
+    normals: &'a PyReadonlyArray2<'_, f64>,
+    x: &'a PyReadonlyArray2<'_, f64>,
+    y: &'a PyReadonlyArray2<'_, f64>,
+    n: usize,
+) -> PyResult<[&'a [[f64; 3]]; 3]> {
+    let frame = [rows3(normals, "normals")?, rows3(x, "x")?, rows3(y, "y")?];
+    if frame.iter().any(|rows| rows.len() != n) {
+        return Err(PyValueError::new_err(
+            "normals, x and y must have one row per origin",
+        ));
+    }
+    Ok(frame)
+}
+
+/// The draws `(lam, theta)` of `cones` cones, both `(cones, rays)`: `(rays, lam, theta)`.
+fn draws<'a>(
+    lam: &'a PyReadonlyArray2<'_, f64>,
+    theta: &'a PyReadonlyArray2<'_, f64>,
+    cones: usize,
+) -> PyResult<(usize, &'a [f64], &'a [f64])> {
+    let rays = lam.as_array().shape()[1];
+    if rays == 0 || theta.as_array().shape() != [cones, rays] || lam.as_array().shape()[0] != cones
+    {
+        return Err(PyValueError::new_err(format!(
+            "lam and theta must both have shape ({cones}, rays), rays >= 1"
+        )));
+    }
+    let contiguous = || PyValueError::new_err("lam and theta must be C-contiguous");
+    Ok((
+        rays,
+        lam.as_slice().map_err(|_| contiguous())?,
+        theta.as_slice().map_err(|_| contiguous())?,
+    ))
+}
+
 /// Load Embree 4 from the shared library at `path`.
 #[pyfunction]
 fn load_embree(path: &str) -> PyResult<()> {
@@ -391,16 +428,7 @@ impl Caster {
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let origins = rows3(&origins, "origins")?;
         let n = origins.len();
-        let frame = [
-            rows3(&normals, "normals")?,
-            rows3(&x, "x")?,
-            rows3(&y, "y")?,
-        ];
-        if frame.iter().any(|r| r.len() != n) {
-            return Err(PyValueError::new_err(
-                "normals, x and y must have one row per origin",
-            ));
-        }
+        let frame = frames(&normals, &x, &y, n)?;
         let ignore = slice(&ignore, "ignore", n)?;
         let rows = rows
             .as_slice()
@@ -408,16 +436,7 @@ impl Caster {
         if rows.iter().any(|&r| r < 0 || r as usize >= n) {
             return Err(PyValueError::new_err("rows must index the origins"));
         }
-        let m = rows.len();
-        let rays = lam.as_array().shape()[1];
-        if rays == 0 || theta.as_array().shape() != [m, rays] || lam.as_array().shape()[0] != m {
-            return Err(PyValueError::new_err(
-                "lam and theta must both have shape (len(rows), rays), rays >= 1",
-            ));
-        }
-        let contiguous = || PyValueError::new_err("lam and theta must be C-contiguous");
-        let lam = lam.as_slice().map_err(|_| contiguous())?;
-        let theta = theta.as_slice().map_err(|_| contiguous())?;
+        let (rays, lam, theta) = draws(&lam, &theta, rows.len())?;
         let per_item = (RAYS_PER_ITEM / rays).max(1);
         let minimum = self.run(py, |core| {
             let starts: Vec<[f64; 3]> = rows.iter().map(|&r| origins[r as usize]).collect();
@@ -469,25 +488,8 @@ impl Caster {
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let origins = rows3(&origins, "origins")?;
         let n = origins.len();
-        let frame = [
-            rows3(&normals, "normals")?,
-            rows3(&x, "x")?,
-            rows3(&y, "y")?,
-        ];
-        if frame.iter().any(|rows| rows.len() != n) {
-            return Err(PyValueError::new_err(
-                "normals, x and y must have one row per origin",
-            ));
-        }
-        let rays = lam.as_array().shape()[1];
-        if theta.as_array().shape() != [n, rays] || lam.as_array().shape()[0] != n {
-            return Err(PyValueError::new_err(
-                "lam and theta must both have shape (n, rays)",
-            ));
-        }
-        let contiguous = || PyValueError::new_err("lam and theta must be C-contiguous");
-        let lam = lam.as_slice().map_err(|_| contiguous())?;
-        let theta = theta.as_slice().map_err(|_| contiguous())?;
+        let frame = frames(&normals, &x, &y, n)?;
+        let (rays, lam, theta) = draws(&lam, &theta, n)?;
         let facets = slice(&facets, "facets", n)?;
         let inward = rows3(&inward, "inward")?;
         if facets.iter().any(|&f| f < 0 || f as usize >= inward.len()) {
