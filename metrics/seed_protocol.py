@@ -27,18 +27,23 @@ def seed_protocol(V, F, method, *, level=1e-4, q=4, **parameters):
     -------
     dict
         ``shared`` (distorted runs with the reference's seeds 0..q-1), ``independent``
-        (seeds q..2q-1) and ``floor`` (the undistorted mesh with seeds q..2q-1), as fractions.
+        (seeds q..2q-1) and ``floor`` (the undistorted mesh with seeds q..2q-1), as fractions;
+        ``k`` (t's neighbours on the reference, None for δ_SDF) and ``seconds`` (the mean wall
+        time of a reference run).
     """
     estimator = {"sdf": thickness.sdf, "t": thickness.robust}[method]
     V2, F2 = distortions.apply("noise", V, F, level, seed=0)
 
     def runs(V, F, first):
-        return np.array([estimator(V, F, seed=s, **parameters) for s in range(first, first + q)])
+        done = [estimator(V, F, seed=s, return_info=True, **parameters)
+                for s in range(first, first + q)]
+        return np.array([values for values, _ in done]), [info for _, info in done]
 
-    reference = runs(V, F, 0)
-    return {"shared": robustness(reference, runs(V2, F2, 0)).global_value,
-            "independent": robustness(reference, runs(V2, F2, q)).global_value,
-            "floor": robustness(reference, runs(V, F, q)).global_value}
+    reference, infos = runs(V, F, 0)
+    return {"shared": robustness(reference, runs(V2, F2, 0)[0]).global_value,
+            "independent": robustness(reference, runs(V2, F2, q)[0]).global_value,
+            "floor": robustness(reference, runs(V, F, q)[0]).global_value,
+            "k": infos[0]["k"], "seconds": float(np.mean([i["seconds"] for i in infos]))}
 
 
 def main():

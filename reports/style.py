@@ -78,13 +78,13 @@ def figure_step(snakemake, main):
     run_step(snakemake, main)
 
 
-def save_figure(figure, png, pdf):
-    """Write ``figure`` as PNG and PDF, each atomically, then close it."""
-    for path in (png, pdf):
+def save_figure(figure, png, pdf=None):
+    """Write ``figure`` as PNG and PDF (unless ``pdf`` is None), each atomically, then close it."""
+    for path in (png, pdf) if pdf is not None else (png,):
         with atomic_output(path) as temporary:
             figure.savefig(temporary, bbox_inches="tight")
     plt.close(figure)
-    print(f"-> {png}, {pdf}")
+    print(f"-> {png}" + (f", {pdf}" if pdf is not None else ""))
 
 
 #: What a figure says in place of a deterministic method's instability or floor.

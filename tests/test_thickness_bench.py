@@ -1,6 +1,8 @@
 """The benchmark: its bare-Embree replay, the scan meshes, the memory measurement."""
 
 import numpy as np
+import pytest
+import trimesh
 
 import analytic
 from thickness import robust, sdf
@@ -26,11 +28,19 @@ def test_the_peak_memory_of_a_call_counts_what_it_allocated():
 
 
 def test_the_scan_levels_split_every_facet_into_four(shared_meshes):
-    V0, F0 = scan.subdivided_armadillo(0, shared_meshes)
-    V1, F1 = scan.subdivided_armadillo(1, shared_meshes)
+    V0, F0 = scan.subdivided_armadillo(0, shared=shared_meshes)
+    V1, F1 = scan.subdivided_armadillo(1, shared=shared_meshes)
     assert (len(F0), len(F1)) == (29_170, 116_680)
     np.testing.assert_allclose(V1.min(axis=0), V0.min(axis=0))  # midpoints: same extent
     assert scan.bare_embreex_rate(V0, F0, threads=2) > 0
+
+
+def test_a_split_armadillo_has_frequency_squared_facets_and_the_same_surface(shared_meshes):
+    V0, F0 = scan.subdivided_armadillo(0, shared=shared_meshes)
+    V3, F3 = scan.subdivided_armadillo(0, 3, shared=shared_meshes)
+    assert len(F3) == 9 * 29_170
+    area = [trimesh.Trimesh(V, F, process=False).area for V, F in ((V0, F0), (V3, F3))]
+    np.testing.assert_allclose(area[1], area[0], rtol=1e-12)
 
 
 def test_a_scan_row_is_measured_in_a_fresh_process(shared_meshes):
@@ -38,3 +48,11 @@ def test_a_scan_row_is_measured_in_a_fresh_process(shared_meshes):
     assert row["facets"] == 29_170 and row["order"] == "Morton" and row["k"] is None
     assert row["rays"] >= 29_170 * 31 and row["peak_bytes"] > 0
     assert "29,170 sdf" in scan.format_row(row)
+
+
+def test_a_split_frequency_below_one_is_refused_in_one_line(capsys):
+    from thickness.bench.__main__ import main
+
+    with pytest.raises(SystemExit) as exit_:
+        main(["--split", "0"])
+    assert exit_.value.code == 2 and "--split frequencies >= 1" in capsys.readouterr().err

@@ -34,14 +34,22 @@ def cone_directions(normals, rays, half_angle, rng, frames=None):
                           axis=1)
 
 
-def cone_draws(count, rays, half_angle, rng, theta_rng=None):
+def cone_draws(count, rays, half_angle, rng, theta_rng=None, out=None):
     """The random numbers of ``count`` cones: ``lambda`` and ``theta``, each ``(count, rays)``.
 
     Both come from ``rng``, ``lambda`` first, unless ``theta_rng`` is given for ``theta``
     (δ_SDF draws a block of facets from two streams that stand where one call would be).
+    ``out``: two C-contiguous ``(count, rays)`` float64 arrays to fill instead of new ones
+    (δ_SDF reuses one pair for all its blocks, so their pages are touched once). The
+    numbers are those of ``sqrt(rng.uniform(0, tan^2 phi))`` and ``uniform(0, 2 pi)``, bit for
+    bit: ``uniform(0, h)`` is ``0 + h U`` for the same ``U``.
     """
-    lam = np.sqrt(rng.uniform(0.0, np.tan(np.radians(half_angle)) ** 2, size=(count, rays)))
-    theta = (rng if theta_rng is None else theta_rng).uniform(0.0, 2.0 * np.pi, size=(count, rays))
+    lam, theta = (np.empty((count, rays)), np.empty((count, rays))) if out is None else out
+    rng.random(out=lam)
+    lam *= np.tan(np.radians(half_angle)) ** 2
+    np.sqrt(lam, out=lam)
+    (rng if theta_rng is None else theta_rng).random(out=theta)
+    theta *= 2.0 * np.pi
     return lam, theta
 
 

@@ -133,6 +133,9 @@ def _blocks_of_draws(sampling, count, rays, cone_angle, rng):
     per_block = max(1, BLOCK_RAYS // (rays + 1)) if jumps else max(count, 1)
     # draws per facet of each stream: cone draws lambda for every facet, then theta
     per_facet = rays if sampling == "cone" else 1
+    # one pair of draw arrays for every block: their pages are faulted in once
+    rows = min(per_block, count)
+    buffers = (np.empty((rows, rays)), np.empty((rows, rays))) if sampling == "cone" else None
     for start in range(0, count, per_block):
         stop = min(start + per_block, count)
         if not jumps:
@@ -141,7 +144,8 @@ def _blocks_of_draws(sampling, count, rays, cone_angle, rng):
             streams = (_advanced(rng, start * per_facet),
                        _advanced(rng, (count + start) * per_facet))
         if sampling == "cone":
-            lam, theta = cone_draws(stop - start, rays, cone_angle, streams[0], streams[1])
+            lam, theta = cone_draws(stop - start, rays, cone_angle, streams[0], streams[1],
+                                    out=(buffers[0][: stop - start], buffers[1][: stop - start]))
         else:
             lam, theta = vogel_draws(stop - start, rays, cone_angle, streams[0])
             # ray 0 of the pattern lies on the axis: the normal ray, cast by the core

@@ -18,7 +18,8 @@ With ``--scan LEVEL ...`` it measures the armadillo subdivided ``LEVEL`` times i
 (:mod:`thickness.bench.scan`): per level and estimator, the wall time, rays per second over
 the whole run against bare embreex's random inward rays on the same mesh, and the peak
 memory beyond the mesh, each in a fresh process; ``--orders morton facet`` adds the rays
-cast in facet order (``coherent=False``) beside the default Morton order.
+cast in facet order (``coherent=False``) beside the default Morton order; ``--split N`` adds
+the armadillo with every facet split into ``N²``, for sizes between the powers of four.
 
 The numpy implementation the core replaced is gone; its results on the test meshes are kept
 in ``tests/data/numpy_path_seed0.npz``, which ``tests/test_thickness_core.py`` compares with
@@ -73,10 +74,16 @@ def main(argv=None):
     parser.add_argument("--scan", type=int, nargs="+", metavar="LEVEL",
                         help="the subdivided armadillo at these levels (0: 29,170 facets; each "
                         "level x4) instead of the test meshes")
+    parser.add_argument("--split", type=int, nargs="+", default=[], metavar="N",
+                        help="also the armadillo with every facet split into N² (N = 19: "
+                        "10,530,370 facets)")
     parser.add_argument("--orders", nargs="+", choices=("morton", "facet"), default=["morton"],
                         help="with --scan: the ray orders to measure (default morton)")
     args = parser.parse_args(argv)
-    if args.scan:
+    if any(level < 0 for level in args.scan or []) or any(n < 1 for n in args.split):
+        parser.error("--scan levels must be >= 0 and --split frequencies >= 1, e.g. --scan 0 1 "
+                     "--split 19")
+    if args.scan or args.split:
         return _scan(args)
     meshes = bench_meshes()
     header = (f"{'mesh':24} {'facets':>7} {'method':16} {'n':>7} {'k':>5} {'rays':>10} "
@@ -109,11 +116,12 @@ def _scan(args):
         print(f"\nthreads: {threads}  (ratio: M rays/s over embreex's on the same mesh; "
               "peak: beyond the mesh)")
         print(scan.HEADER, flush=True)
-        for level in args.scan:
+        meshes = [(level, 1) for level in args.scan or []] + [(0, n) for n in args.split]
+        for level, frequency in meshes:
             for method in scan.ESTIMATORS:
                 for order in args.orders:
                     row = scan.measure_in_child(level, method, threads, order == "morton",
-                                                args.seed)
+                                                args.seed, frequency)
                     print(scan.format_row(row), flush=True)
 
 

@@ -1,11 +1,13 @@
 """The estimators on scans of millions of facets: the armadillo subdivided by midpoints.
 
 Each midpoint subdivision (``trimesh.remesh.subdivide``) splits every facet into four, so
-levels 0 to 4 hold 29,170, 116,680, 466,720, 1,866,880 and 7,467,520 facets. For every level
-and estimator (δ_SDF and t, their defaults, seed 0) a fresh process loads the mesh and
-measures the estimator's wall time, its rays per second over the whole run, the rate bare
+levels 0 to 4 hold 29,170, 116,680, 466,720, 1,866,880 and 7,467,520 facets; a split of every
+facet into ``N²`` (:func:`thickness.bench.split_facets.split_facets`) reaches the sizes between,
+e.g. 10,530,370 facets at ``N = 19``. For every mesh and estimator (δ_SDF and t, their
+defaults, seed 0) a fresh process loads the mesh and measures the estimator's wall time, its rays per second over the whole run, the rate bare
 embreex casts random inward rays from the facet centroids of the same mesh on the same
-threads, and the peak memory beyond the mesh (:func:`thickness.bench.peak_memory.peak_memory`).
+threads, the share of the run in its ray stages (δ_SDF: its cones; t: its cone rounds and its
+searches) and the peak memory beyond the mesh (:func:`thickness.bench.peak_memory.peak_memory`).
 """
 
 import json
@@ -23,6 +25,7 @@ from ..facet_frames import facet_frames
 from ..robust import robust
 from ..sdf import sdf
 from .peak_memory import peak_memory
+from .split_facets import split_facets
 
 SHARED_MESHES = Path(__file__).resolve().parents[3] / "shared" / "meshes"
 ESTIMATORS = {"sdf": sdf, "t": robust}
@@ -30,14 +33,17 @@ ESTIMATORS = {"sdf": sdf, "t": robust}
 BARE_RAYS = 2_000_000
 
 
-def subdivided_armadillo(level, shared=SHARED_MESHES):
-    """The armadillo of ``shared`` after ``level`` midpoint subdivisions: ``(V, F)``."""
+def subdivided_armadillo(level, frequency=1, shared=SHARED_MESHES):
+    """The armadillo of ``shared``, every facet split into ``frequency²``, then ``level`` midpoint
+    subdivisions: ``(V, F)``."""
     import trimesh
 
     path = Path(shared) / "armadillo.obj"
     if not path.is_file():
         raise FileNotFoundError(f"{path} is missing: the scan benchmark needs ../shared/meshes")
     V, F = load_mesh(path)
+    if frequency > 1:
+        V, F = split_facets(V, F, frequency)
     for _ in range(level):
         V, F = trimesh.remesh.subdivide(V, F)
     return np.ascontiguousarray(V, dtype=np.float64), np.ascontiguousarray(F, dtype=np.int64)
@@ -76,29 +82,31 @@ def bare_embreex_rate(V, F, threads, seed=0):
     return len(facets) / (time.perf_counter() - began)
 
 
-def measure(level, method, threads, coherent=True, seed=0):
+def measure(level, method, threads, coherent=True, seed=0, frequency=1):
     """One row of the scan table, measured in this process (call it in a fresh one)."""
     import os
 
     os.environ["THICKNESS_THREADS"] = str(threads)
-    V, F = subdivided_armadillo(level)
+    V, F = subdivided_armadillo(level, frequency)
     estimate = ESTIMATORS[method]
     (_, info), peak = peak_memory(
         lambda: estimate(V, F, seed=seed, return_info=True, coherent=coherent)
     )
     bare = bare_embreex_rate(V, F, threads, seed)
     return {
-        "level": level, "facets": len(F), "method": method, "threads": threads,
+        "level": level, "frequency": frequency, "facets": len(F), "method": method, "threads": threads,
         "order": "Morton" if coherent else "facet", "k": info["k"], "seconds": info["seconds"],
         "rays": info["rays"], "rays_per_second": info["rays"] / info["seconds"],
+        "seconds_in_stages": info.get("seconds_rays",
+                                      info.get("seconds_cones", 0) + info.get("seconds_search", 0)),
         "bare_embreex_rays_per_second": bare, "peak_bytes": peak,
     }
 
 
-def measure_in_child(level, method, threads, coherent=True, seed=0):
+def measure_in_child(level, method, threads, coherent=True, seed=0, frequency=1):
     """:func:`measure` in a new Python process, so each peak is its own."""
     command = [sys.executable, "-m", "thickness.bench.scan", str(level), method, str(threads),
-               "1" if coherent else "0", str(seed)]
+               "1" if coherent else "0", str(seed), str(frequency)]
     done = subprocess.run(command, capture_output=True, text=True, check=False)
     if done.returncode != 0:
         raise RuntimeError(f"{' '.join(command)} failed: {done.stderr.strip().splitlines()[-1:]}")
@@ -111,13 +119,16 @@ def format_row(row):
     return (f"{row['facets']:>10,} {row['method']:6} {row['order']:7} {row['k'] or '-'!s:>4} "
             f"{row['seconds']:>8.1f} {row['rays'] / 1e6:>8.1f} "
             f"{row['rays_per_second'] / 1e6:>8.2f} {row['bare_embreex_rays_per_second'] / 1e6:>8.2f} "
-            f"{ratio:>6.2f} {row['peak_bytes'] / 1e6:>8.0f} {row['peak_bytes'] / row['facets']:>8.0f}")
+            f"{ratio:>6.2f} {row['seconds_in_stages'] / row['seconds']:>6.0%} "
+            f"{row['peak_bytes'] / 1e6:>8.0f} {row['peak_bytes'] / row['facets']:>8.0f}")
 
 
 HEADER = (f"{'facets':>10} {'method':6} {'order':7} {'k':>4} {'seconds':>8} {'M rays':>8} "
-          f"{'M rays/s':>8} {'embreex':>8} {'ratio':>6} {'peak MB':>8} {'B/facet':>8}")
+          f"{'M rays/s':>8} {'embreex':>8} {'ratio':>6} {'stages':>6} {'peak MB':>8} "
+          f"{'B/facet':>8}")
 
 
 if __name__ == "__main__":
-    level, method, threads, coherent, seed = sys.argv[1:6]
-    print(json.dumps(measure(int(level), method, int(threads), coherent == "1", int(seed))))
+    level, method, threads, coherent, seed, frequency = sys.argv[1:7]
+    print(json.dumps(measure(int(level), method, int(threads), coherent == "1", int(seed),
+                             int(frequency))))
