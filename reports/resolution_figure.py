@@ -39,7 +39,7 @@ def resolution_figure(rows, png, pdf=None):
     noise, q = float(rows[0]["noise"]), int(rows[0]["q"])
     held = next((r["k"] for r in rows if r["variant"] == "t, k held"), None)
     labels = {**LABELS, "t, k held": f"t, k held at {held}"}
-    figure, (left, right) = plt.subplots(1, 2, figsize=(11, 4.4))
+    figure, (left, right) = plt.subplots(1, 2, figsize=(12, 4.6))
     for variant in variants:
         mine = sorted((r for r in rows if r["variant"] == variant), key=lambda r: int(r["facets"]))
         facets = [int(r["facets"]) for r in mine]
@@ -63,7 +63,7 @@ def resolution_figure(rows, png, pdf=None):
         axis.set_xticks(levels, [f"{f:,}" for f in levels], rotation=20)
         axis.minorticks_off()
         axis.set_xlim(levels[0] / 1.6, levels[-1] * 1.6)
-    legend_below(left, columns=3, fontsize=7, offset=0.24)
+    legend_below(left, columns=4, fontsize=7, offset=0.34)
     right.legend(fontsize=8)
     figure.tight_layout()
     save_figure(figure, png, pdf)

@@ -8,6 +8,8 @@ defaults, seed 0) a fresh process loads the mesh and measures the estimator's wa
 embreex casts random inward rays from the facet centroids of the same mesh on the same
 threads, the share of the run in its ray stages (δ_SDF: its cones; t: its cone rounds and its
 searches) and the peak memory beyond the mesh (:func:`thickness.bench.peak_memory.peak_memory`).
+Before it times anything the process writes as much memory as the estimator will hold
+(:func:`touch_memory`), so that neither side pays for the first touch of the machine's pages.
 """
 
 import json
@@ -22,6 +24,7 @@ import numpy as np
 from meshes.load_mesh import load_mesh
 
 from ..facet_frames import facet_frames
+from ..memory_needed import memory_needed
 from ..robust import robust
 from ..sdf import sdf
 from .peak_memory import peak_memory
@@ -82,12 +85,25 @@ def bare_embreex_rate(V, F, threads, seed=0):
     return len(facets) / (time.perf_counter() - began)
 
 
+def touch_memory(nbytes):
+    """Write ``nbytes`` once and free them, before anything is timed.
+
+    A virtual machine that backs its memory lazily makes the first write of a page far
+    dearer than later ones (on this project's machine a fresh process wrote its first GB in
+    12 s, the next in 0.2 s), which would charge the estimator, run first in its process,
+    for pages that bare embreex then gets warm.
+    """
+    block = np.ones(max(int(nbytes), 0) // 8)
+    del block
+
+
 def measure(level, method, threads, coherent=True, seed=0, frequency=1):
     """One row of the scan table, measured in this process (call it in a fresh one)."""
     import os
 
     os.environ["THICKNESS_THREADS"] = str(threads)
     V, F = subdivided_armadillo(level, frequency)
+    touch_memory(memory_needed(method, len(F), len(V)))
     estimate = ESTIMATORS[method]
     (_, info), peak = peak_memory(
         lambda: estimate(V, F, seed=seed, return_info=True, coherent=coherent)
