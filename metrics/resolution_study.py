@@ -57,7 +57,10 @@ def resolution_study(levels, out, *, q=4, noise=1e-3, variants=tuple(VARIANTS), 
     if unknown:
         raise ValueError(f"unknown variants {unknown}: choose from {sorted(VARIANTS)}")
     out = Path(out)
-    rows = list(csv.DictReader(out.open())) if out.is_file() else []
+    rows = []
+    if out.is_file():
+        with out.open(newline="") as handle:
+            rows = list(csv.DictReader(handle))
     done = {(int(r["level"]), r["variant"]) for r in rows}
     held_k = next((int(r["k"]) for r in rows if r["variant"] == "t"
                    and int(r["level"]) == levels[0]), None)

@@ -4,10 +4,11 @@ Each midpoint subdivision (``trimesh.remesh.subdivide``) splits every facet into
 levels 0 to 4 hold 29,170, 116,680, 466,720, 1,866,880 and 7,467,520 facets; a split of every
 facet into ``N²`` (:func:`thickness.bench.split_facets.split_facets`) reaches the sizes between,
 e.g. 10,530,370 facets at ``N = 19``. For every mesh and estimator (δ_SDF and t, their
-defaults, seed 0) a fresh process loads the mesh and measures the estimator's wall time, its rays per second over the whole run, the rate bare
-embreex casts random inward rays from the facet centroids of the same mesh on the same
-threads, the share of the run in its ray stages (δ_SDF: its cones; t: its cone rounds and its
-searches) and the peak memory beyond the mesh (:func:`thickness.bench.peak_memory.peak_memory`).
+defaults, seed 0) a fresh process loads the mesh and measures the estimator's wall time, its
+rays per second over the whole run, the rate bare embreex casts random inward rays from the
+facet centroids of the same mesh on the same threads, the share of the run in its ray stages
+(δ_SDF: its cones; t: its cone rounds and its searches) and the peak memory beyond the mesh
+(:func:`thickness.bench.peak_memory.peak_memory`).
 Before it times anything the process writes as much memory as the estimator will hold
 (:func:`touch_memory`), so that neither side pays for the first touch of the machine's pages.
 """
