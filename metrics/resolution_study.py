@@ -65,10 +65,11 @@ def resolution_study(levels, out, *, q=4, noise=1e-3, variants=tuple(VARIANTS), 
     held_k = next((int(r["k"]) for r in rows if r["variant"] == "t"
                    and int(r["level"]) == levels[0]), None)
     for level in levels:
+        pending = [variant for variant in variants if (level, variant) not in done]
+        if not pending:
+            continue
         V, F = subdivided_armadillo(level)
-        for variant in variants:
-            if (level, variant) in done:
-                continue
+        for variant in pending:
             method, parameters = VARIANTS[variant]
             if parameters.get("k") == "held":
                 if held_k is None:

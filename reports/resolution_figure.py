@@ -57,7 +57,7 @@ def resolution_figure(rows, png, pdf=None):
              ylabel="global R (%)",
              title=f"R of noise s = {100 * noise:g}% of the diagonal, q = {q} runs per seed set")
     right.set(xscale="log", yscale="log", xlabel="facets of the subdivided armadillo",
-              ylabel="wall time of one run (s), 2 threads", title="Cost of one run")
+              ylabel="wall time of one run (s)", title="Cost of one run")
     levels = sorted({int(r["facets"]) for r in rows})
     for axis in (left, right):
         axis.set_xticks(levels, [f"{f:,}" for f in levels], rotation=20)
