@@ -1,6 +1,7 @@
 """The ray caster: occlusion of segments, and when it is worth casting again, on rough meshes."""
 
 import numpy as np
+import pytest
 from sequential_reference import segments_clear_by_recasting
 
 import analytic
@@ -62,3 +63,53 @@ def test_without_an_own_facet_every_occlusion_is_final():
     np.testing.assert_array_equal(
         clear, segments_clear_by_recasting(caster, origins, offsets * 3.0, np.full(len(origins), -1))
     )
+
+
+def _numpy_facet_records(caster, V, F):
+    """The per-facet set-up as numpy computed it before the core took it over."""
+    from thickness.ray_caster import _FLOAT32_ERROR
+    from thickness.tolerances import OWN_PLANE_CLEARANCE, RAY_EPSILON
+
+    corners = caster.local(V)[F]
+    normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+    norm = np.linalg.norm(normal, axis=1, keepdims=True)
+    plane_normal = np.divide(normal, norm, out=np.zeros_like(normal), where=norm > 0)
+    plane_offset = np.einsum("ij,ij->i", plane_normal, corners[:, 0])
+    corners32 = corners.astype(np.float32)
+    edges = corners32.astype(np.float64) - np.roll(corners32, 1, axis=1)
+    normal32 = np.cross(edges[:, 1], edges[:, 2])
+    norm32 = np.linalg.norm(normal32, axis=1, keepdims=True)
+    facet_normal32 = np.divide(normal32, norm32, out=np.zeros_like(normal32), where=norm32 > 0)
+    clearance = np.maximum(
+        OWN_PLANE_CLEARANCE * RAY_EPSILON,
+        _FLOAT32_ERROR * np.linalg.norm(edges, axis=2).max(axis=1),
+    ).astype(np.float32)
+    clearance[norm32[:, 0] == 0] = np.inf
+    return (plane_normal, plane_offset, facet_normal32.astype(np.float32), corners32[:, 0],
+            clearance, corners32.reshape(-1))
+
+
+def test_the_core_sets_up_the_facets_as_numpy_did():
+    # bit for bit, on a noisy torus (no symmetry left) with a degenerate facet added
+    V, F = analytic.torus(2.0, 0.5, 40, 24)
+    V, F = noise.apply(V, F, 0.01, np.random.default_rng(3))
+    F = np.vstack([F, [F[0, 0], F[0, 0], F[0, 1]]])
+    caster = RayCaster(V, F, threads=2)
+    expected = _numpy_facet_records(caster, V, F)
+    plane_normal, plane_offset, normal32, corner32, clearance = caster.core.facet_records()
+    for got, want in zip((plane_normal.reshape(-1, 3), plane_offset, normal32.reshape(-1, 3),
+                          corner32.reshape(-1, 3), clearance, caster.corners), expected):
+        assert got.dtype == want.dtype
+        np.testing.assert_array_equal(got, want)
+    assert clearance[-1] == np.inf and not plane_normal[-3:].any()
+
+
+def test_sdf_rays_need_the_inward_normals_at_construction():
+    V, F = analytic.sphere()
+    caster = RayCaster(V, F, threads=1)
+    n = np.array([[0.0, 0.0, 1.0]])
+    with pytest.raises(ValueError, match="built without inward normals"):
+        caster.sdf_means_local(n * 0.0, n, (np.array([[1.0, 0, 0]]), np.array([[0, 1.0, 0]])),
+                               np.zeros((1, 2)), np.zeros((1, 2)), np.array([0]), "deviation")
+    with pytest.raises(ValueError, match="one row per triangle"):
+        RayCaster(V, F, inward=np.zeros((3, 3)))

@@ -239,3 +239,18 @@ def test_a_generator_that_cannot_jump_ahead_draws_in_one_block(monkeypatch):
     a = thickness.sdf(V, F, seed=np.random.Generator(np.random.MT19937(5)))
     monkeypatch.setattr(SDF_MODULE, "BLOCK_RAYS", 1 << 22)
     np.testing.assert_array_equal(a, thickness.sdf(V, F, seed=np.random.Generator(np.random.MT19937(5))))
+
+
+def test_the_next_block_is_prepared_in_order_and_its_errors_reach_the_caller():
+    assert list(SDF_MODULE._one_ahead(range(5), lambda i: i * i)) == [0, 1, 4, 9, 16]
+    assert list(SDF_MODULE._one_ahead([], lambda i: i)) == []
+
+    def fails_on_3(i):
+        if i == 3:
+            raise ValueError("block 3")
+        return i
+
+    blocks = SDF_MODULE._one_ahead(range(5), fails_on_3)
+    assert [next(blocks), next(blocks), next(blocks)] == [0, 1, 2]
+    with pytest.raises(ValueError, match="block 3"):
+        next(blocks)

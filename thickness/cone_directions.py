@@ -3,6 +3,7 @@
 import numpy as np
 
 from .facet_frames import tangent_frames
+from .row_norms import row_norms
 
 
 def cone_directions(normals, rays, half_angle, rng, frames=None):
@@ -59,7 +60,7 @@ def directions_from_draws(normals, frames, lam, theta):
     directions = normals[:, None] + lam[..., None] * (
         np.cos(theta)[..., None] * x[:, None] + np.sin(theta)[..., None] * y[:, None]
     )
-    directions /= np.linalg.norm(directions, axis=-1, keepdims=True)
+    directions /= row_norms(directions, keepdims=True)
     return directions
 
 

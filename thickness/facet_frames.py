@@ -2,6 +2,7 @@
 
 import numpy as np
 
+from .row_norms import row_norms
 from .tolerances import DEGENERATE_AREA
 
 
@@ -25,9 +26,10 @@ def facet_frames(V, F, diagonal):
     degenerate : (nf,) bool
     """
     corners = V[F]
-    centroids = corners.mean(axis=1)
+    # corners.mean(axis=1), bitwise, without numpy's general reduction
+    centroids = ((corners[:, 0] + corners[:, 1]) + corners[:, 2]) / 3.0
     cross = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
-    double_area = np.linalg.norm(cross, axis=1)
+    double_area = row_norms(cross)
     degenerate = double_area <= 2.0 * DEGENERATE_AREA * diagonal**2
     safe = np.where(degenerate, 1.0, double_area)
     inward = np.where(degenerate[:, None], 0.0, -cross / safe[:, None])
@@ -68,8 +70,12 @@ def tangent_frames(normals):
     x, y : (n, 3) float64
     """
     normals = np.asarray(normals, dtype=np.float64)
-    near_first = np.abs(normals @ _HELPER_AXES[0]) > _HELPER_SWITCH
+    # the dot product written out: a matrix product would go through BLAS, whose threads
+    # spin on after it and take a core from the ray stage that follows
+    first = _HELPER_AXES[0]
+    along_first = (normals[:, 0] * first[0] + normals[:, 1] * first[1]) + normals[:, 2] * first[2]
+    near_first = np.abs(along_first) > _HELPER_SWITCH
     helper = _HELPER_AXES[near_first.astype(np.int64)]
     x = np.cross(normals, helper)
-    x /= np.linalg.norm(x, axis=1, keepdims=True)
+    x /= row_norms(x, keepdims=True)
     return x, np.cross(normals, x)

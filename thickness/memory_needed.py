@@ -3,10 +3,12 @@
 from pathlib import Path
 
 #: Peak bytes per facet beyond the mesh, measured with :func:`thickness.bench.peak_memory.
-#: peak_memory` on the subdivided armadillo (``python -m thickness.bench --scan``; the
-#: largest of 117k, 467k and 1.87M facets: δ_SDF 584, t 759, libigl 254, the inscribed
-#: sphere 635, CGAL's tool 1,219 at 117k), rounded up by about a quarter.
-BYTES_PER_FACET = {"sdf": 750, "t": 950, "libigl_sdf": 350, "inscribed_sphere": 800,
+#: peak_memory` on the subdivided armadillo, rounded up by about a quarter. δ_SDF and t:
+#: ``python -m thickness.bench --scan 2 3 --split 19``, the largest of 467k, 1.87M and 10.5M
+#: facets (δ_SDF 465, t 707; below 467k facets :data:`FIXED_BYTES` covers them). libigl 254,
+#: the inscribed sphere 635, CGAL's tool 1,219: the largest of 117k, 467k and 1.87M, the
+#: inscribed sphere's before the caster's set-up moved into the core, which holds less.
+BYTES_PER_FACET = {"sdf": 600, "t": 900, "libigl_sdf": 350, "inscribed_sphere": 800,
                    "cgal_sdf": 1600}
 #: Bytes per facet for an estimator measured nowhere: a generous bound.
 UNMEASURED_BYTES_PER_FACET = 4000

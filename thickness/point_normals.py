@@ -3,6 +3,8 @@
 import igl
 import numpy as np
 
+from .row_norms import row_norms
+
 WEIGHTINGS = {
     "angle": igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_ANGLE,
     "area": igl.PER_VERTEX_NORMALS_WEIGHTING_TYPE_AREA,
@@ -76,5 +78,5 @@ def point_normals(V, F, facet_normals, facets, barycentric, weighting="angle"):
     use_own = fallback | flat
     normals = own.copy()
     blended = mixed[~use_own]
-    normals[~use_own] = blended / np.linalg.norm(blended, axis=1, keepdims=True)
+    normals[~use_own] = blended / row_norms(blended, keepdims=True)
     return normals, fallback

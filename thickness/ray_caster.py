@@ -47,6 +47,10 @@ class RayCaster:
         Cast the cone stages' rays and run the searches in Morton order of their origins
         (the default; same values, faster on meshes whose facet order is not spatially
         coherent). False keeps the callers' order (for the benchmark).
+    inward : (nf, 3) float, optional
+        The facets' unit inward normals, which :meth:`sdf_means_local` checks its hits
+        against. The core keeps each beside its facet's plane, so a hit reads both from one
+        cache line.
 
     Attributes
     ----------
@@ -54,11 +58,9 @@ class RayCaster:
         ``b``, the bounding-box diagonal.
     core : thickness._core.Caster
         The compiled caster (``robust_distance`` calls it directly).
-    corners : (nf * 9,) float32
-        The float32 triangles Embree holds, in local coordinates.
     """
 
-    def __init__(self, V, F, threads=None, coherent=True):
+    def __init__(self, V, F, threads=None, coherent=True, inward=None):
         _load_core()
         V = np.asarray(V, dtype=np.float64)
         lower, upper = V.min(axis=0), V.max(axis=0)
@@ -66,39 +68,31 @@ class RayCaster:
         self.diagonal = float(np.linalg.norm(upper - lower))
         if not self.diagonal > 0:
             raise ValueError("the mesh has a zero bounding box: all vertices coincide")
-        corners = self.local(V)[np.asarray(F)]
-        # facet planes in float64: hit distances come from them, not from Embree's float32
-        normal = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
-        norm = np.linalg.norm(normal, axis=1, keepdims=True)
-        plane_normal = np.divide(normal, norm, out=np.zeros_like(normal), where=norm > 0)
-        plane_offset = np.einsum("ij,ij->i", plane_normal, corners[:, 0])
-        # The planes of the float32 triangles Embree holds, with a corner of each, in float32:
-        # enough to tell a ray start's height above its own facet to a few 1e-9 of b.
-        corners32 = corners.astype(np.float32)
-        edges = corners32.astype(np.float64) - np.roll(corners32, 1, axis=1)
-        normal32 = np.cross(edges[:, 1], edges[:, 2])
-        norm32 = np.linalg.norm(normal32, axis=1, keepdims=True)
-        facet_normal32 = np.divide(normal32, norm32, out=np.zeros_like(normal32), where=norm32 > 0)
-        clearance = np.maximum(
-            OWN_PLANE_CLEARANCE * RAY_EPSILON,
-            _FLOAT32_ERROR * np.linalg.norm(edges, axis=2).max(axis=1),
-        ).astype(np.float32)
-        clearance[norm32[:, 0] == 0] = np.inf
-        self.corners = np.ascontiguousarray(corners32.reshape(-1))
+        self._local_vertices = np.ascontiguousarray(self.local(V))
+        self._triangles = np.ascontiguousarray(F, dtype=np.int64)
         self.threads = threads or thread_count()
+        # The core sets up, per facet and in parallel, the float64 planes hit distances come
+        # from (not Embree's float32 ones) and the float32 triangles Embree holds, with their
+        # planes and a corner each: enough to tell a ray start's height above its own facet
+        # to a few 1e-9 of b.
         self.core = _core.Caster(
-            self.corners,
-            np.ascontiguousarray(plane_normal),
-            np.ascontiguousarray(plane_offset),
-            np.ascontiguousarray(facet_normal32, dtype=np.float32),
-            np.ascontiguousarray(corners32[:, 0]),
-            clearance,
+            self._local_vertices,
+            self._triangles,
             ray_epsilon=RAY_EPSILON,
             grazing_cosine=GRAZING_COSINE,
             max_recasts=MAX_RECASTS,
+            min_clearance=OWN_PLANE_CLEARANCE * RAY_EPSILON,
+            float32_error=_FLOAT32_ERROR,
             threads=self.threads,
             coherent=bool(coherent),
+            inward=None if inward is None else _rows(inward),
         )
+
+    @property
+    def corners(self):
+        """``(nf * 9,) float32``: the float32 triangles Embree holds, in local coordinates."""
+        return np.ascontiguousarray(
+            self._local_vertices[self._triangles].astype(np.float32).reshape(-1))
 
     @property
     def rays_cast(self):
@@ -193,13 +187,13 @@ class RayCaster:
             _facets(ignore, len(origins)), np.ascontiguousarray(rows, dtype=np.int64),
         )
 
-    def sdf_means_local(self, origins, normals, frames, lam, theta, facets, inward, outliers):
+    def sdf_means_local(self, origins, normals, frames, lam, theta, facets, outliers):
         """The outlier-robust mean length (mesh units) of each facet's δ_SDF rays.
 
         Facet ``i`` casts its normal ray and the rays :func:`thickness.cone_directions.
         directions_from_draws` makes of its draws, built in the core one by one with the
-        same arithmetic; a ray counts when the facet it hits faces it (``inward`` holds every
-        facet's inward normal).
+        same arithmetic; a ray counts when the facet it hits faces it (its inward normal,
+        given to the caster as ``inward``, points against the ray).
 
         Parameters
         ----------
@@ -212,7 +206,6 @@ class RayCaster:
             The draws of the rays besides the normal one.
         facets : (n,) int
             The facet of each origin (its own hits are skipped).
-        inward : (nf, 3) float
         outliers : {"deviation", "mad"}
 
         Returns
@@ -225,7 +218,7 @@ class RayCaster:
             _rows(origins), _rows(normals), _rows(x), _rows(y),
             np.ascontiguousarray(lam, dtype=np.float64),
             np.ascontiguousarray(theta, dtype=np.float64),
-            _facets(facets, len(origins)), _rows(inward), self.diagonal, outliers == "mad",
+            _facets(facets, len(origins)), self.diagonal, outliers == "mad",
         )
 
     def segments_clear_local(self, origins, offsets, ignore=None):

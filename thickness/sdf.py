@@ -2,8 +2,11 @@
 
 import copy
 import time
+from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
+
+from meshes import bounding_box_diagonal
 
 from . import _core
 from .check_input import check_count, check_input, check_range
@@ -14,8 +17,9 @@ from .ray_caster import RayCaster
 SAMPLINGS = ("cone", "vogel")
 OUTLIER_RULES = ("deviation", "mad")
 #: Rays per block of facets cast together: bounds what δ_SDF holds besides the mesh (the
-#: draws of a block, 16 bytes a ray) whatever the mesh's size.
-BLOCK_RAYS = 1 << 22
+#: draws of two blocks, the one cast and the one drawn meanwhile, 16 bytes a ray) whatever
+#: the mesh's size.
+BLOCK_RAYS = 1 << 21
 #: The spatial weight of a 1-ring neighbour in the bilateral smoothing,
 #: ``exp(-ring^2 / (2 sigma_s^2))`` with ring 1 and ``sigma_s = 1/2`` (SPEC section 4).
 SPATIAL_WEIGHT = np.exp(-1.0 / (2.0 * 0.5**2))
@@ -79,19 +83,22 @@ def sdf(V, F, *, rays=30, cone_angle=60.0, smoothing_iterations=3, sampling="con
     if outliers not in OUTLIER_RULES:
         raise ValueError(f"outliers must be one of {list(OUTLIER_RULES)}, not {outliers!r}")
     rng = np.random.default_rng(seed)
-    with RayCaster(V, F, coherent=coherent) as caster:
-        centroids, inward, _, degenerate = facet_frames(V, F, caster.diagonal)
+    centroids, inward, _, degenerate = facet_frames(V, F, bounding_box_diagonal(V))
+    with RayCaster(V, F, coherent=coherent, inward=inward) as caster:
         cast_from = np.flatnonzero(~degenerate)
         means = np.empty(len(cast_from))
         rays_began = time.perf_counter()
-        for start, stop, (lam, theta) in _blocks_of_draws(sampling, len(cast_from), rays,
-                                                          cone_angle, rng):
+
+        def block_inputs(block):
+            start, stop, (lam, theta) = block
             facets = cast_from[start:stop]
             normals = inward[facets]
-            means[start:stop] = caster.sdf_means_local(
-                caster.local(centroids[facets]), normals, tangent_frames(normals), lam, theta,
-                facets, inward, outliers,
-            )
+            return start, stop, (caster.local(centroids[facets]), normals,
+                                 tangent_frames(normals), lam, theta, facets)
+
+        blocks = _blocks_of_draws(sampling, len(cast_from), rays, cone_angle, rng)
+        for start, stop, inputs in _one_ahead(blocks, block_inputs):
+            means[start:stop] = caster.sdf_means_local(*inputs, outliers)
             if progress is not None:
                 progress(stop - start)
         seconds_rays = time.perf_counter() - rays_began
@@ -133,10 +140,12 @@ def _blocks_of_draws(sampling, count, rays, cone_angle, rng):
     per_block = max(1, BLOCK_RAYS // (rays + 1)) if jumps else max(count, 1)
     # draws per facet of each stream: cone draws lambda for every facet, then theta
     per_facet = rays if sampling == "cone" else 1
-    # one pair of draw arrays for every block: their pages are faulted in once
+    # pairs of draw arrays taken in turn by the blocks, two when there are two blocks or
+    # more (a block is drawn while the one before is cast): their pages are faulted in once
     rows = min(per_block, count)
-    buffers = (np.empty((rows, rays)), np.empty((rows, rays))) if sampling == "cone" else None
-    for start in range(0, count, per_block):
+    pairs = (1 if count <= per_block else 2) if sampling == "cone" else 0
+    buffers = [(np.empty((rows, rays)), np.empty((rows, rays))) for _ in range(pairs)]
+    for block, start in enumerate(range(0, count, per_block)):
         stop = min(start + per_block, count)
         if not jumps:
             streams = (rng, rng)
@@ -145,7 +154,7 @@ def _blocks_of_draws(sampling, count, rays, cone_angle, rng):
                        _advanced(rng, (count + start) * per_facet))
         if sampling == "cone":
             lam, theta = cone_draws(stop - start, rays, cone_angle, streams[0], streams[1],
-                                    out=(buffers[0][: stop - start], buffers[1][: stop - start]))
+                                    out=tuple(b[: stop - start] for b in buffers[block % pairs]))
         else:
             lam, theta = vogel_draws(stop - start, rays, cone_angle, streams[0])
             # ray 0 of the pattern lies on the axis: the normal ray, cast by the core
@@ -153,6 +162,27 @@ def _blocks_of_draws(sampling, count, rays, cone_angle, rng):
         yield start, stop, (lam, theta)
     if jumps:
         rng.bit_generator.advance((2 if sampling == "cone" else 1) * count * per_facet)
+
+
+def _one_ahead(items, prepare):
+    """``prepare(item)`` for each of ``items``, the next one prepared in a thread meanwhile.
+
+    The core releases the GIL while it casts a block, so the numpy work of the next block
+    (its draws, frames and origins) runs then instead of between the blocks. At most two
+    prepared items exist at once.
+    """
+    items = iter(items)
+    done = object()
+
+    def prepare_next():
+        item = next(items, done)
+        return done if item is done else prepare(item)
+
+    with ThreadPoolExecutor(max_workers=1) as worker:
+        pending = worker.submit(prepare_next)
+        while (current := pending.result()) is not done:
+            pending = worker.submit(prepare_next)
+            yield current
 
 
 def _advanced(rng, draws):

@@ -16,11 +16,27 @@ pub struct Tolerances {
     pub max_recasts: usize,
 }
 
+/// What a first hit reads of the facet it hits, in one 64-byte record, a cache line: the hit
+/// facets of neighbouring rays lie all over the facet arrays of a large mesh, and one
+/// record costs one cache miss per ray where three arrays cost three.
+#[repr(C, align(64))]
+#[derive(Clone, Copy)]
+pub struct HitFacet {
+    /// Unit normal and offset of the facet's float64 plane (local coordinates).
+    pub normal: [f64; 3],
+    pub offset: f64,
+    /// The facet's unit inward normal (mesh frame), which δ_SDF checks its hits against;
+    /// zero when the caster was built without them.
+    pub inward: [f64; 3],
+}
+
+const _: () = assert!(std::mem::size_of::<HitFacet>() == 64);
+
 /// Per-facet data the caster needs besides the scene.
 pub struct Facets {
-    /// Unit normal and offset of each facet's float64 plane (local coordinates).
-    pub plane_normal: Vec<[f64; 3]>,
-    pub plane_offset: Vec<f64>,
+    pub hit: Vec<HitFacet>,
+    /// Whether `hit[f].inward` holds the inward normals.
+    pub has_inward: bool,
     /// Unit normal and first corner of the float32 triangle Embree holds.
     pub normal32: Vec<[f32; 3]>,
     pub corner32: Vec<[f32; 3]>,
@@ -135,14 +151,32 @@ impl Caster {
         if facet == INVALID_ID {
             return (f64::INFINITY, -1);
         }
-        let f = facet as usize;
-        let normal = &self.facets.plane_normal[f];
-        let along = dot64(direction, normal);
+        let plane = &self.facets.hit[facet as usize];
+        let along = dot64(direction, &plane.normal);
         if along.abs() < self.tolerances.grazing_cosine {
             return (tfar as f64, facet as i64);
         }
-        let towards = self.facets.plane_offset[f] - dot64(origin, normal);
+        let towards = plane.offset - dot64(origin, &plane.normal);
         ((towards / along).max(0.0).min(limit), facet as i64)
+    }
+
+    /// Start loading the record of facet `facet` (none for `INVALID_ID`) into the cache.
+    #[inline]
+    fn prefetch_facet(&self, facet: u32) {
+        if let Some(record) = self.facets.hit.get(facet as usize) {
+            #[cfg(target_arch = "x86_64")]
+            // SAFETY: a prefetch is a hint; it reads nothing and cannot fault.
+            unsafe {
+                use std::arch::x86_64::{_mm_prefetch, _MM_HINT_T0};
+                _mm_prefetch::<_MM_HINT_T0>(record as *const HitFacet as *const i8);
+            }
+        }
+    }
+
+    /// Whether facet `facet` faces a ray of `direction`: its inward normal points against it.
+    #[inline]
+    pub fn faces(&self, facet: i64, direction: &[f64; 3]) -> bool {
+        -dot64(&self.facets.hit[facet as usize].inward, direction) > 0.0
     }
 
     /// [`Caster::first_hit`] of up to 16 rays from one origin, unlimited, cast as one packet:
@@ -155,19 +189,24 @@ impl Caster {
         ignore: i64,
         hits: &mut [(f64, i64)],
     ) {
+        debug_assert!(directions.len() <= 16 && hits.len() == directions.len());
         let eps = self.tolerances.ray_epsilon;
         let limit = UNLIMITED - eps;
-        let rays: Vec<Ray> = directions
-            .iter()
-            .map(|d| embree_ray(&along(origin, d, eps), d, limit))
-            .collect();
-        let (valid, mut packet) = RayHit16::new(&rays);
-        count_rays(rays.len() as u64, 0);
+        let mut starts = [[0.0; 3]; 16];
+        let (valid, mut packet) = RayHit16::new(directions.iter().zip(&mut starts).map(
+            |(direction, start)| {
+                *start = along(origin, direction, eps);
+                embree_ray(start, direction, limit)
+            },
+        ));
+        count_rays(directions.len() as u64, 0);
         self.scene.intersect16(&valid, &mut packet);
-        for (lane, direction) in directions.iter().enumerate() {
-            let start = along(origin, direction, eps);
+        for &facet in &packet.hit.prim_id[..directions.len()] {
+            self.prefetch_facet(facet);
+        }
+        for (lane, (direction, start)) in directions.iter().zip(&starts).enumerate() {
             let (hit_at, facet) = self.hit_length(
-                &start,
+                start,
                 direction,
                 limit,
                 packet.hit.prim_id[lane],

@@ -5,6 +5,7 @@
 //! Embree and no build-time linking are needed.
 
 use libloading::Library;
+use rayon::prelude::*;
 use std::cell::RefCell;
 use std::ffi::{c_char, c_int, c_uint, c_void};
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -150,7 +151,7 @@ pub struct RayHit16 {
 
 impl RayHit16 {
     /// A packet of `rays` (at most 16), the other lanes invalid, every hit reset.
-    pub fn new(rays: &[Ray]) -> (Valid16, RayHit16) {
+    pub fn new(rays: impl IntoIterator<Item = Ray>) -> (Valid16, RayHit16) {
         let mut valid = Valid16::default();
         let mut packet = RayHit16 {
             ray: Ray16::default(),
@@ -166,8 +167,8 @@ impl RayHit16 {
                 _inst_prim_id: [INVALID_ID; 16],
             },
         };
-        for (lane, ray) in rays.iter().enumerate() {
-            packet.ray.set(lane, ray);
+        for (lane, ray) in rays.into_iter().take(16).enumerate() {
+            packet.ray.set(lane, &ray);
             valid.0[lane] = -1;
         }
         (valid, packet)
@@ -263,10 +264,13 @@ unsafe impl Send for Scene {}
 unsafe impl Sync for Scene {}
 
 impl Scene {
-    /// `corners`: 9 floats per facet (its three corners), in local coordinates.
-    pub fn new(corners: &[f32]) -> Result<Scene, String> {
+    /// A scene of `facets` triangles, `corners(f)` the three corners of facet `f` (local
+    /// coordinates), written into Embree's buffers in parallel.
+    pub fn new(
+        facets: usize,
+        corners: impl Fn(usize) -> [[f32; 3]; 3] + Sync,
+    ) -> Result<Scene, String> {
         let api = api()?;
-        let facets = corners.len() / 9;
         // SAFETY: plain Embree calls on handles created here; the buffers returned by
         // rtcSetNewGeometryBuffer hold the requested number of items.
         unsafe {
@@ -299,13 +303,18 @@ impl Scene {
                 (api.release_device)(device);
                 return Err("Embree could not allocate the mesh buffers".to_string());
             }
-            for corner in 0..3 * facets {
-                for axis in 0..3 {
-                    *vertices.add(4 * corner + axis) = corners[3 * corner + axis];
-                }
-                *vertices.add(4 * corner + 3) = 0.0;
-                *indices.add(corner) = corner as u32;
-            }
+            // four floats a corner (Embree reads 16 bytes), three corners a facet
+            std::slice::from_raw_parts_mut(vertices, 12 * facets)
+                .par_chunks_mut(12)
+                .zip(std::slice::from_raw_parts_mut(indices, 3 * facets).par_chunks_mut(3))
+                .enumerate()
+                .for_each(|(f, (slots, index))| {
+                    for (k, corner) in corners(f).iter().enumerate() {
+                        slots[4 * k..4 * k + 3].copy_from_slice(corner);
+                        slots[4 * k + 3] = 0.0;
+                        index[k] = (3 * f + k) as u32;
+                    }
+                });
             (api.commit_geometry)(geometry);
             (api.attach_geometry)(scene, geometry);
             (api.release_geometry)(geometry);

@@ -4,12 +4,13 @@
 
 mod caster;
 mod embree;
+mod facets;
 mod morton;
 mod point_tree;
 mod robust_distance;
 mod sdf;
 
-use caster::{Caster as CoreCaster, Facets, Tolerances};
+use caster::{Caster as CoreCaster, Tolerances};
 use embree::Log;
 use numpy::{PyArray1, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::exceptions::{PyRuntimeError, PyValueError};
@@ -36,21 +37,6 @@ fn rows3<'a>(array: &'a PyReadonlyArray2<'_, f64>, name: &str) -> PyResult<&'a [
         .map_err(|_| PyValueError::new_err(format!("{name} must be C-contiguous")))?;
     // SAFETY: [f64; 3] has the alignment of f64 and no padding; `flat` holds 3 n values.
     Ok(unsafe { std::slice::from_raw_parts(flat.as_ptr() as *const [f64; 3], shape[0]) })
-}
-
-fn rows3_f32<'a>(array: &'a PyReadonlyArray2<'_, f32>, name: &str) -> PyResult<Vec<[f32; 3]>> {
-    let shape = array.as_array().shape().to_vec();
-    if shape[1] != 3 {
-        return Err(PyValueError::new_err(format!(
-            "{name} must have shape (n, 3), got {shape:?}"
-        )));
-    }
-    let view = array.as_array();
-    Ok(view
-        .rows()
-        .into_iter()
-        .map(|r| [r[0], r[1], r[2]])
-        .collect())
 }
 
 fn slice<'a, T: numpy::Element>(
@@ -108,7 +94,7 @@ where
     result
 }
 
-fn triangles(array: &PyReadonlyArray2<'_, i64>, vertex_count: usize) -> PyResult<Vec<[u32; 3]>> {
+fn triangles_of(array: &PyReadonlyArray2<'_, i64>, vertex_count: usize) -> PyResult<Vec<[u32; 3]>> {
     let view = array.as_array();
     if view.shape()[1] != 3 {
         return Err(PyValueError::new_err("triangles must have shape (nf, 3)"));
@@ -146,7 +132,7 @@ fn facet_neighbours<'py>(
     keep: PyReadonlyArray1<'py, bool>,
     threads: usize,
 ) -> PyResult<(Bound<'py, PyArray1<i64>>, Bound<'py, PyArray1<i64>>)> {
-    let triangles = triangles(&triangles_, vertex_count)?;
+    let triangles = triangles_of(&triangles_, vertex_count)?;
     let keep = slice(&keep, "keep", triangles.len())?;
     let pool = pool(threads)?;
     let neighbours =
@@ -171,7 +157,7 @@ fn sdf_fill_and_smooth<'py>(
     spatial: f64,
     threads: usize,
 ) -> PyResult<Bound<'py, PyArray1<f64>>> {
-    let triangles = triangles(&triangles_, vertex_count)?;
+    let triangles = triangles_of(&triangles_, vertex_count)?;
     let nf = triangles.len();
     let keep = slice(&keep, "keep", nf)?;
     let mut values = slice(&raw, "raw", nf)?.to_vec();
@@ -294,50 +280,51 @@ impl Caster {
 
 #[pymethods]
 impl Caster {
+    /// The caster of the mesh `(vertices, triangles)`, `vertices` in local coordinates:
+    /// its per-facet records ([`facets::facet_records`]) and Embree's scene of its float32
+    /// triangles. `inward`: the facets' unit inward normals, for δ_SDF.
     #[new]
-    #[pyo3(signature = (corners, plane_normal, plane_offset, normal32, corner32, clearance, *, ray_epsilon, grazing_cosine, max_recasts, threads, coherent = true))]
+    #[pyo3(signature = (vertices, triangles, *, ray_epsilon, grazing_cosine, max_recasts, min_clearance, float32_error, threads, coherent = true, inward = None))]
     #[allow(clippy::too_many_arguments)]
     fn new(
-        corners: PyReadonlyArray1<'_, f32>,
-        plane_normal: PyReadonlyArray2<'_, f64>,
-        plane_offset: PyReadonlyArray1<'_, f64>,
-        normal32: PyReadonlyArray2<'_, f32>,
-        corner32: PyReadonlyArray2<'_, f32>,
-        clearance: PyReadonlyArray1<'_, f32>,
+        py: Python<'_>,
+        vertices: PyReadonlyArray2<'_, f64>,
+        triangles: PyReadonlyArray2<'_, i64>,
         ray_epsilon: f64,
         grazing_cosine: f64,
         max_recasts: usize,
+        min_clearance: f64,
+        float32_error: f64,
         threads: usize,
         coherent: bool,
+        inward: Option<PyReadonlyArray2<'_, f64>>,
     ) -> PyResult<Caster> {
-        let corners = corners
-            .as_slice()
-            .map_err(|_| PyValueError::new_err("corners must be C-contiguous"))?;
-        if corners.len() % 9 != 0 {
+        let vertices = rows3(&vertices, "vertices")?;
+        let triangles = triangles_of(&triangles, vertices.len())?;
+        let inward = inward.as_ref().map(|i| rows3(i, "inward")).transpose()?;
+        if inward.is_some_and(|i| i.len() != triangles.len()) {
             return Err(PyValueError::new_err(
-                "corners must hold 9 floats per facet",
+                "inward must have one row per triangle",
             ));
         }
-        let nf = corners.len() / 9;
-        let facets = Facets {
-            plane_normal: rows3(&plane_normal, "plane_normal")?.to_vec(),
-            plane_offset: slice(&plane_offset, "plane_offset", nf)?.to_vec(),
-            normal32: rows3_f32(&normal32, "normal32")?,
-            corner32: rows3_f32(&corner32, "corner32")?,
-            clearance: slice(&clearance, "clearance", nf)?.to_vec(),
-        };
-        if facets.plane_normal.len() != nf
-            || facets.normal32.len() != nf
-            || facets.corner32.len() != nf
-        {
-            return Err(PyValueError::new_err(
-                "every facet array must have one row per facet",
-            ));
-        }
-        let scene = embree::Scene::new(corners).map_err(PyRuntimeError::new_err)?;
         let pool = pool(threads)?;
+        let (facets, scene) = py.allow_threads(|| {
+            pool.install(|| {
+                let facets = facets::facet_records(
+                    vertices,
+                    &triangles,
+                    inward,
+                    min_clearance,
+                    float32_error,
+                );
+                let scene = embree::Scene::new(triangles.len(), |f| {
+                    facets::corners32(vertices, &triangles[f])
+                });
+                (facets, scene)
+            })
+        });
         let core = CoreCaster {
-            scene,
+            scene: scene.map_err(PyRuntimeError::new_err)?,
             facets,
             tolerances: Tolerances {
                 ray_epsilon,
@@ -352,6 +339,29 @@ impl Caster {
             rays: AtomicU64::new(0),
             occlusion_rays: AtomicU64::new(0),
         })
+    }
+
+    /// The per-facet records, for the tests: `(plane_normal, plane_offset, normal32,
+    /// corner32, clearance)`, flat (the vectors' three components in a row).
+    #[allow(clippy::type_complexity)]
+    fn facet_records<'py>(
+        &self,
+        py: Python<'py>,
+    ) -> (
+        Bound<'py, PyArray1<f64>>,
+        Bound<'py, PyArray1<f64>>,
+        Bound<'py, PyArray1<f32>>,
+        Bound<'py, PyArray1<f32>>,
+        Bound<'py, PyArray1<f32>>,
+    ) {
+        let facets = &self.core.facets;
+        (
+            PyArray1::from_iter(py, facets.hit.iter().flat_map(|h| h.normal)),
+            PyArray1::from_iter(py, facets.hit.iter().map(|h| h.offset)),
+            PyArray1::from_iter(py, facets.normal32.iter().flatten().copied()),
+            PyArray1::from_iter(py, facets.corner32.iter().flatten().copied()),
+            PyArray1::from_slice(py, &facets.clearance),
+        )
     }
 
     /// Rays sent to Embree so far (re-casts included), and the occlusion rays among them.
@@ -468,8 +478,8 @@ impl Caster {
     /// then `n + lam (cos(theta) x + sin(theta) y)`, normalised, for each of its draws
     /// `lam[i, j]`, `theta[i, j]` (`thickness.cone_directions.directions_from_draws`, step
     /// for step), skipping its own facet `facets[i]`. A ray counts when it hits a facet whose
-    /// inward normal (`inward`, per facet of the mesh) points against it. `mad`: CGAL's
-    /// outlier rule instead of SPEC's. No per-ray array is held: each facet's lengths live in
+    /// inward normal (given to the caster when it was built) points against it. `mad`:
+    /// CGAL's outlier rule instead of SPEC's. No per-ray array is held: each facet's lengths live in
     /// a buffer of its worker.
     #[allow(clippy::too_many_arguments)]
     fn sdf_cone_means<'py>(
@@ -482,7 +492,6 @@ impl Caster {
         lam: PyReadonlyArray2<'py, f64>,
         theta: PyReadonlyArray2<'py, f64>,
         facets: PyReadonlyArray1<'py, i64>,
-        inward: PyReadonlyArray2<'py, f64>,
         diagonal: f64,
         mad: bool,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
@@ -491,11 +500,16 @@ impl Caster {
         let frame = frames(&normals, &x, &y, n)?;
         let (rays, lam, theta) = draws(&lam, &theta, n)?;
         let facets = slice(&facets, "facets", n)?;
-        let inward = rows3(&inward, "inward")?;
-        if facets.iter().any(|&f| f < 0 || f as usize >= inward.len()) {
+        if !self.core.facets.has_inward {
             return Err(PyValueError::new_err(
-                "facets must index the rows of inward",
+                "the caster was built without inward normals: pass inward= to build it",
             ));
+        }
+        if facets
+            .iter()
+            .any(|&f| f < 0 || f as usize >= self.core.facets.hit.len())
+        {
+            return Err(PyValueError::new_err("facets must index the mesh's facets"));
         }
         let rule = if mad {
             Outliers::Mad
@@ -526,10 +540,7 @@ impl Caster {
                     lengths.clear();
                     lengths.extend(directions.iter().zip(hits.iter()).map(
                         |(direction, &(length, hit))| {
-                            // the hit facet must face the ray: its inward normal against the ray
-                            let valid =
-                                hit >= 0 && -caster::dot64(&inward[hit as usize], direction) > 0.0;
-                            if valid {
+                            if hit >= 0 && core.faces(hit, direction) {
                                 length * diagonal
                             } else {
                                 f64::NAN
@@ -693,7 +704,15 @@ fn replay_recorded(
         .as_slice()
         .map_err(|_| PyValueError::new_err("corners must be C-contiguous"))?;
     let logs = std::mem::take(&mut *RECORDED.lock().unwrap());
-    let scene = embree::Scene::new(corners).map_err(PyRuntimeError::new_err)?;
+    if corners.len() % 9 != 0 {
+        return Err(PyValueError::new_err(
+            "corners must hold 9 floats per facet",
+        ));
+    }
+    let scene = embree::Scene::new(corners.len() / 9, |f| {
+        std::array::from_fn(|k| std::array::from_fn(|axis| corners[9 * f + 3 * k + axis]))
+    })
+    .map_err(PyRuntimeError::new_err)?;
     let threads = threads.max(1);
     // deal the logs out to the threads, largest first, each to the least loaded
     let mut shares: Vec<(usize, Vec<Log>)> = (0..threads).map(|_| (0, Vec::new())).collect();

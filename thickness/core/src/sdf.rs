@@ -47,22 +47,31 @@ pub fn pairwise_sum(a: &[f64]) -> f64 {
     pairwise_sum(&a[..half]) + pairwise_sum(&a[half..])
 }
 
-/// The median of sorted values (`numpy.ma.median`: the two middle values' sum halved).
+/// The median of values with no NaN (`numpy.ma.median`: the two middle values' sum halved),
+/// found by selection rather than a sort (the same two values); `values` is reordered.
 #[inline]
-fn median_of_sorted(sorted: &[f64]) -> f64 {
-    let h = sorted.len() / 2;
-    let low = if sorted.len() % 2 == 1 {
-        sorted[h]
+fn median_of(values: &mut [f64]) -> f64 {
+    let h = values.len() / 2;
+    let odd = values.len() % 2 == 1;
+    let (below, middle, _) = values.select_nth_unstable_by(h, f64::total_cmp);
+    let middle = *middle;
+    let low = if odd {
+        middle
     } else {
-        sorted[h - 1]
+        // the other middle value is the largest of those below
+        below
+            .iter()
+            .copied()
+            .max_by(f64::total_cmp)
+            .unwrap_or(middle)
     };
-    (low + sorted[h]) / 2.0
+    (low + middle) / 2.0
 }
 
 /// Buffers of [`robust_mean`], kept per worker.
 #[derive(Default)]
 pub struct MeanScratch {
-    sorted: Vec<f64>,
+    valid: Vec<f64>,
     terms: Vec<f64>,
 }
 
@@ -70,15 +79,14 @@ pub struct MeanScratch {
 /// `thickness.sdf._outlier_robust_mean` / `_mad_robust_mean` computed one row: NaN when no
 /// length is valid (or none is kept).
 pub fn robust_mean(lengths: &[f64], rule: Outliers, scratch: &mut MeanScratch) -> f64 {
-    let MeanScratch { sorted, terms } = scratch;
-    sorted.clear();
-    sorted.extend(lengths.iter().copied().filter(|x| !x.is_nan()));
-    if sorted.is_empty() {
+    let MeanScratch { valid, terms } = scratch;
+    valid.clear();
+    valid.extend(lengths.iter().copied().filter(|x| !x.is_nan()));
+    if valid.is_empty() {
         return f64::NAN;
     }
-    sorted.sort_unstable_by(f64::total_cmp);
-    let median = median_of_sorted(sorted);
-    let count = sorted.len() as f64;
+    let median = median_of(valid);
+    let count = valid.len() as f64;
     let zeroed = |terms: &mut Vec<f64>, f: &dyn Fn(f64) -> f64| {
         terms.clear();
         terms.extend(lengths.iter().map(|&x| if x.is_nan() { 0.0 } else { f(x) }));
@@ -92,15 +100,14 @@ pub fn robust_mean(lengths: &[f64], rule: Outliers, scratch: &mut MeanScratch) -
             (pairwise_sum(terms) / count).sqrt()
         }
         Outliers::Mad => {
-            sorted.clear();
-            sorted.extend(
+            valid.clear();
+            valid.extend(
                 lengths
                     .iter()
                     .filter(|x| !x.is_nan())
                     .map(|&x| (x - median).abs()),
             );
-            sorted.sort_unstable_by(f64::total_cmp);
-            NUMBER_OF_MAD * median_of_sorted(sorted)
+            NUMBER_OF_MAD * median_of(valid)
         }
     };
     let keep = |x: f64| (x - median).abs() <= bound;
@@ -262,6 +269,24 @@ pub fn bilateral_pass(values: &[f64], neighbours: &Neighbours, spatial: f64) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn median_by_selection_is_the_sorted_median() {
+        // lengths 1 to 31, with ties, in a scrambled order (multiplier coprime to the modulus)
+        for n in 1..=31usize {
+            let values: Vec<f64> = (0..n).map(|i| ((i * 17 + 5) % 11) as f64 * 0.3).collect();
+            let mut sorted = values.clone();
+            sorted.sort_unstable_by(f64::total_cmp);
+            let h = n / 2;
+            let low = if n % 2 == 1 { sorted[h] } else { sorted[h - 1] };
+            let expected = (low + sorted[h]) / 2.0;
+            assert_eq!(
+                median_of(&mut values.clone()).to_bits(),
+                expected.to_bits(),
+                "n = {n}"
+            );
+        }
+    }
 
     #[test]
     fn pairwise_sum_groups_as_numpy() {
