@@ -30,4 +30,4 @@ def test_the_estimate_grows_with_the_mesh_and_the_method():
     assert needed == FIXED_BYTES + 24 * (nf + nv) + BYTES_PER_FACET["sdf"] * nf
     assert memory_needed("t", nf, nv) > needed  # t holds more per facet than δ_SDF
     assert memory_needed("an unmeasured estimator", nf, nv) > memory_needed("cgal_sdf", nf, nv)
-    assert format_size(needed) == "1.6 GB" and format_size(300 * 2**20) == "300 MB"
+    assert format_size(needed) == "1.3 GB" and format_size(300 * 2**20) == "300 MB"

@@ -1,6 +1,6 @@
 //! First hits and segment visibility against one mesh: the arithmetic of
-//! `thickness.ray_caster.RayCaster` (float64 set-up, float32 rays, float64 plane distances),
-//! one ray at a time, so that both give the same bits.
+//! `thickness.ray_caster.RayCaster` (float32 rays, float64 distances from the facets' planes
+//! that `facets.rs` sets up), one ray at a time, so that both give the same bits.
 
 use crate::embree::{Ray, Ray16, RayHit16, Scene, Valid16, INVALID_ID};
 use std::cell::Cell;

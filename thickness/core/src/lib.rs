@@ -317,6 +317,8 @@ impl Caster {
                     min_clearance,
                     float32_error,
                 );
+                // the float32 corners rounded again rather than kept: no array of the
+                // mesh's size between the records and Embree's buffers
                 let scene = embree::Scene::new(triangles.len(), |f| {
                     facets::corners32(vertices, &triangles[f])
                 });
