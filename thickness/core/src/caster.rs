@@ -85,6 +85,13 @@ pub fn dot64(a: &[f64; 3], b: &[f64; 3]) -> f64 {
     (a[0] * b[0] + a[2] * b[2]) + a[1] * b[1]
 }
 
+/// `numpy.linalg.norm` of a float64 3-vector: the squares summed `(x0 + x1) + x2`, as
+/// `numpy.add.reduce` sums them.
+#[inline]
+pub fn norm64(a: &[f64; 3]) -> f64 {
+    ((a[0] * a[0] + a[1] * a[1]) + a[2] * a[2]).sqrt()
+}
+
 /// A float32 dot product summed as numpy's float32 `einsum` sums three terms (four-lane
 /// SIMD: `(x0 + x1) + x2`).
 #[inline]

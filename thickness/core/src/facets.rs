@@ -4,7 +4,7 @@
 //! order of operations (`tests/test_thickness_ray_caster.py` checks the bits against it),
 //! so no per-facet temporary array of the mesh's size is ever held.
 
-use crate::caster::{dot64, Facets, HitFacet};
+use crate::caster::{dot64, norm64 as norm, Facets, HitFacet};
 use rayon::prelude::*;
 
 /// `numpy.cross(a, b)` of two 3-vectors (no fused multiply-add, as numpy).
@@ -15,12 +15,6 @@ fn cross(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
         a[2] * b[0] - a[0] * b[2],
         a[0] * b[1] - a[1] * b[0],
     ]
-}
-
-/// `numpy.linalg.norm(a)` of a 3-vector: the squares summed `(x0 + x1) + x2`.
-#[inline]
-fn norm(a: &[f64; 3]) -> f64 {
-    ((a[0] * a[0] + a[1] * a[1]) + a[2] * a[2]).sqrt()
 }
 
 /// `a / norm` where `norm > 0`, else zero (`numpy.divide(..., where=norm > 0)` into zeros).

@@ -62,7 +62,7 @@ fn slice<'a, T: numpy::Element>(
 fn cone_direction(n: &[f64; 3], x: &[f64; 3], y: &[f64; 3], lam: f64, theta: f64) -> [f64; 3] {
     let (c, s) = (theta.cos(), theta.sin());
     let d: [f64; 3] = std::array::from_fn(|a| n[a] + lam * (c * x[a] + s * y[a]));
-    let norm = ((d[0] * d[0] + d[1] * d[1]) + d[2] * d[2]).sqrt();
+    let norm = caster::norm64(&d);
     d.map(|v| v / norm)
 }
 
