@@ -1,7 +1,7 @@
 # Paper-scale benchmark (Section 5 of the paper, SPEC sections 7-9). Every key is described
 # in config/schema.yaml. Run: snakemake --cores 2
 q: 4
-methods: [sdf, t, libigl_sdf, inscribed_sphere, cgal_sdf]
+methods: [sdf, t, libigl_sdf, inscribed_sphere, cgal_sdf, trimesh_ray, meshlab_sdf, local_thickness]
 # Each estimator's settings (sdf:, t:, ...) default to Table 3: its function's defaults, which
 # config/schema.yaml repeats (tests/test_thickness_settings.py ties them together).
 estimate_threads: 1
@@ -17,12 +17,20 @@ variants:
   # CGAL's ray pattern and outlier rule in delta_SDF: 24 rays + the normal ray = CGAL's 25
   # (its Vogel sample 0 is the normal), half-opening 60 = CGAL's full opening 2/3 pi
   sdf_cgal_sampling: {base: sdf, parameters: {sampling: vogel, outliers: mad, rays: 24, cone_angle: 60.0}, label: "δ_SDF, CGAL's sampling"}
+  # the voxel local thickness's accuracy knob, beside its default 64 voxels (along the
+  # bounding box's longest side): its accuracy against its cost
+  local_thickness_32: {base: local_thickness, parameters: {resolution: 32}, label: "voxel local thickness, 32 voxels"}
+  local_thickness_128: {base: local_thickness, parameters: {resolution: 128}, label: "voxel local thickness, 128 voxels"}
+  # MeshLab's cone amplitude (its default 90): measured to change nothing (docs/estimators.md)
+  meshlab_sdf_cone_30: {base: meshlab_sdf, parameters: {cone_amplitude: 30.0}, label: "MeshLab SDF, cone 30°"}
+  meshlab_sdf_cone_120: {base: meshlab_sdf, parameters: {cone_amplitude: 120.0}, label: "MeshLab SDF, cone 120°"}
 
 # The ablation (fig_ablation, ablation.csv): R of each variant against noise and
 # simplification beside delta_SDF, t and their floors on the benchmark meshes, and the
 # accuracy of each on the sphere, the torus and the ellipsoid grid's diagonal.
 ablation:
-  variants: [t_vertex_normals, t_no_queries, sdf_cgal_sampling]
+  variants: [t_vertex_normals, t_no_queries, sdf_cgal_sampling, local_thickness_32, local_thickness_128,
+             meshlab_sdf_cone_30, meshlab_sdf_cone_120]
   distortions: {noise: [0.001, 0.01], simplification: [0.25, 0.05]}
 
 analytic:

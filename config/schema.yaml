@@ -38,7 +38,7 @@ properties:
     minItems: 1
     uniqueItems: true
     default: [sdf, t]
-    description: 'Estimators to run in every experiment: a registered one (thickness/estimators/: "sdf" is delta_SDF, "t" the robust thickness, "libigl_sdf" libigl''s SDF, "inscribed_sphere" the largest inscribed sphere, "cgal_sdf" CGAL''s SDF), or a variant of variants.'
+    description: 'Estimators to run in every experiment: a registered one (thickness/estimators/: "sdf" is delta_SDF, "t" the robust thickness, "libigl_sdf" libigl''s SDF, "inscribed_sphere" the largest inscribed sphere, "cgal_sdf" CGAL''s SDF, "meshlab_sdf" MeshLab''s, "trimesh_ray" trimesh''s ray, "local_thickness" the voxel local thickness), or a variant of variants.'
   variants:
     type: object
     description: >
@@ -135,6 +135,27 @@ properties:
       rays: {type: integer, minimum: 1, default: 25, description: "Rays per facet (CGAL's number_of_rays)."}
       cone_angle: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 180, default: 120.0, description: "Full opening of the cone in degrees (CGAL's 2/3 pi)."}
       postprocess: {type: boolean, default: true, description: "CGAL's fill, bilateral smoothing and normalisation (de-normalised here)."}
+  meshlab_sdf:
+    type: object
+    description: "Keyword arguments of thickness.meshlab_sdf: MeshLab's Shape Diameter Function filter (pymeshlab, CPU), deterministic (a fixed Fibonacci set of directions); the filter has no outlier or normalisation option."
+    additionalProperties: false
+    default: {}
+    properties:
+      rays: {type: integer, minimum: 1, default: 64, description: "Rays per facet (MeshLab's default)."}
+      cone_amplitude: {type: number, exclusiveMinimum: 0, maximum: 180, default: 90.0, description: "MeshLab's cone amplitude in degrees (its default); measured to change nothing (docs/estimators.md)."}
+  trimesh_ray:
+    type: object
+    description: "trimesh.proximity.thickness(method='ray') per facet centroid: no setting."
+    additionalProperties: false
+    default: {}
+    properties: {}
+  local_thickness:
+    type: object
+    description: "Keyword arguments of thickness.local_thickness: voxel local thickness (Hildebrand and Rüegsegger's, BoneJ's) on a winding-number voxelization, deterministic."
+    additionalProperties: false
+    default: {}
+    properties:
+      resolution: {type: integer, minimum: 8, default: 64, description: "Voxels along the bounding box's longest side: the accuracy, and (cubed) the memory and the time."}
   estimate_threads:
     type: integer
     minimum: 1

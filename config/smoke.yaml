@@ -27,6 +27,9 @@ distortions:
   pose: {levels: [30, 90], meshes: [cigar]}
   skeletal_pose: {levels: [40], meshes: [figure]}
 ablation:
+  # the voxel local thickness at 32 voxels only: 128 voxels take 20 s a job at any size
+  variants: [t_vertex_normals, t_no_queries, sdf_cgal_sampling, local_thickness_32,
+             meshlab_sdf_cone_30, meshlab_sdf_cone_120]
   meshes: [cigar]
   distortions: {noise: [0.01], simplification: [0.1]}
   accuracy_meshes: [sphere, cigar]

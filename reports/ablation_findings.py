@@ -35,6 +35,12 @@ def ablation_findings(frame, labels=None):
     sentences = []
     for variant in variants:
         base = bases[variant]
+        if _same_everywhere(frame, variant, base):
+            sentences.append(
+                f"{name(variant)} gives exactly the values of {name(base)} on every cell of the "
+                f"ablation ({int((frame['method'] == variant).sum())} cells: every R, floor and "
+                "accuracy): the setting it changes has no effect.")
+            continue
         for (distortion, level), cell in robust.groupby(["distortion", "level"], sort=False):
             mine = cell[cell["method"] == variant].set_index("mesh")["value"]
             theirs = cell[cell["method"] == base].set_index("mesh")["value"]
@@ -61,6 +67,17 @@ def ablation_findings(frame, labels=None):
                 f"{100 * theirs[meshes].mean():.2f}%, more accurate on {lower} of "
                 f"{len(meshes)}.")
     return sentences
+
+
+def _same_everywhere(frame, variant, base):
+    """Whether ``variant``'s every row of the table has exactly ``base``'s value."""
+    keys = ["experiment", "mesh", "distortion", "level"]
+    mine = frame[frame["method"] == variant].set_index(keys)["value"]
+    theirs = frame[frame["method"] == base].set_index(keys)["value"]
+    if not len(mine) or not mine.index.isin(theirs.index).all():
+        return False
+    theirs = theirs[mine.index]
+    return bool(((mine == theirs) | (mine.isna() & theirs.isna())).all())
 
 
 def _mean(series, meshes, method):

@@ -28,3 +28,16 @@ def test_a_variant_is_compared_with_its_base_over_the_meshes():
     assert "a 10.00% to 2.00%, b 5.00% to 6.00%" in noise
     assert "mean floors 3.00% and 1.00%" in noise
     assert "mean error 1.00% against 7.00%, more accurate on 1 of 1" in accuracy
+
+
+def test_a_variant_that_changes_nothing_is_said_to_in_one_sentence():
+    frame = _frame()
+    same = frame[frame["method"] == "t"].assign(method="t_same")
+    sentences = ablation_findings(pd.concat([frame, same]), labels={"t_same": "t, again"})
+    assert sentences[-1] == ("t, again gives exactly the values of t on every cell of the "
+                             "ablation (5 cells: every R, floor and accuracy): the setting it "
+                             "changes has no effect.")
+    # one value off is a difference, compared as any other
+    same.loc[same.index[0], "value"] += 1e-12
+    sentences = ablation_findings(pd.concat([frame, same]))
+    assert not any("no effect" in s for s in sentences)

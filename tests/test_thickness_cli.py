@@ -148,4 +148,5 @@ def test_every_estimator_by_name_and_a_deterministic_one_computed_once(torus_fil
     bad = _thickness(torus_file, "--method", "sdf,tt")
     assert bad.returncode == 2
     assert bad.stderr.strip() == ("thickness: error: --method: unknown estimator 'tt': choose "
-                                  "among sdf, t, libigl_sdf, inscribed_sphere, cgal_sdf, both or all")
+                                  "among sdf, t, libigl_sdf, inscribed_sphere, cgal_sdf, "
+                                  "trimesh_ray, meshlab_sdf, local_thickness, both or all")

@@ -72,6 +72,17 @@ for _metric in ("accuracy", "instability", "robustness", "scaling"):
     TOLERANCES[f"{_metric}_inscribed_sphere"] = TOLERANCES[f"{_metric}_t"]
     TOLERANCES[f"{_metric}_cgal_sdf"] = {"rtol": 1e-6, "atol": 1e-9}
 TOLERANCES["ablation_sdf_cgal_sampling"] = TOLERANCES["robustness_sdf"]
+# trimesh's ray is one float32 Embree ray along the normal, as t's last hit is; MeshLab's SDF
+# averages a cone of float32 rays, as delta_SDF does; the voxel local thickness thresholds
+# double-precision winding numbers, where a voxel centre on the surface can flip, as t's
+# robust distance can move with one point.
+for _metric in ("accuracy", "instability", "robustness", "scaling"):
+    TOLERANCES[f"{_metric}_trimesh_ray"] = TOLERANCES[f"{_metric}_t"]
+    TOLERANCES[f"{_metric}_meshlab_sdf"] = TOLERANCES[f"{_metric}_sdf"]
+    TOLERANCES[f"{_metric}_local_thickness"] = TOLERANCES[f"{_metric}_t"]
+TOLERANCES["ablation_local_thickness_32"] = TOLERANCES["robustness_t"]
+TOLERANCES["ablation_meshlab_sdf_cone_30"] = TOLERANCES["robustness_sdf"]
+TOLERANCES["ablation_meshlab_sdf_cone_120"] = TOLERANCES["robustness_sdf"]
 
 
 def _libraries():
