@@ -58,10 +58,12 @@ def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
     # the other 36 are mirrored
     assert counts["analytic_mesh"] == 3 + 45
     assert counts["analytic_parts"] == 1
-    # the 5 estimators (delta_SDF, t, libigl's SDF, the inscribed sphere, CGAL's SDF) on every mesh, and
-    # the ablation's three variants (two of t, one of delta_SDF) on the sphere, the torus, the 9
-    # cells of the grid's diagonal and the other three benchmark meshes (plate, general, figure)
-    methods, variants = 5, 3
+    # the 8 estimators (delta_SDF, t, libigl's SDF, the inscribed sphere, CGAL's SDF, trimesh's
+    # ray, MeshLab's SDF, the voxel local thickness) on every mesh, and the ablation's seven
+    # variants (two of t, one of delta_SDF, two resolutions of the local thickness, two cones of
+    # MeshLab's SDF) on the sphere, the torus, the 9 cells of the grid's diagonal and the other
+    # three benchmark meshes (plate, general, figure)
+    methods, variants = 8, 7
     assert counts["estimate_reference"] == methods * (3 + 45) + variants * 14
     # floors of the estimators and the variants on the 6 benchmark meshes
     assert counts["estimate_floor"] == (methods + variants) * 6
@@ -95,7 +97,7 @@ def test_the_whole_grid_is_computed_when_mirroring_is_off_or_inexact(tmp_path, g
     assert ("not mirroring the ellipsoid grid" in done.stderr) == note
     counts = {line.split()[0]: int(line.split()[1]) for line in done.stdout.splitlines()
               if len(line.split()) == 2 and line.split()[1].isdigit()}
-    assert counts["estimate_reference"] == 5 * meshes  # the 5 registered estimators
+    assert counts["estimate_reference"] == 8 * meshes  # the 8 estimators of config.yaml
 
 
 def test_a_run_of_t_alone_still_runs_the_ablations_delta_sdf(tmp_path):
