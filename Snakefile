@@ -33,7 +33,16 @@ ROOT = Path(workflow.basedir)
 configfile: str(ROOT / "config" / "config.yaml")
 
 
+from pipeline.run_lock import forget_run, record_run, release_stale_lock
 from pipeline.workflow_config import alternatives, config_error
+
+# A run killed with SIGKILL (the OOM killer, a power cut) leaves Snakemake's lock behind; the
+# next run removes it when the run that took it is gone (a live run's lock stays: Snakemake
+# refuses two runs in one directory). With rerun-incomplete (profiles/default) the plain
+# command is then the whole recovery (docs/profiles.md, "After a crash").
+_released = release_stale_lock()
+if _released:
+    print(_released, file=sys.stderr)
 
 # Fill in the defaults; stop before any job with one line naming the first wrong key or value
 # (Snakemake's own message is a page of schema).
@@ -89,11 +98,20 @@ ENVIRONMENT_RECORD = "results/logs/environment.json"
 
 
 onstart:
+    record_run()
     Path(INVOCATION_STARTED).parent.mkdir(parents=True, exist_ok=True)
     Path(INVOCATION_STARTED).write_text(datetime.datetime.now().isoformat())
     _mismatch = environment_mismatch(write_environment(ENVIRONMENT_RECORD, ROOT / "uv.lock"))
     if _mismatch:
         print(f"warning: {_mismatch}", file=sys.stderr)
+
+
+onsuccess:
+    forget_run()
+
+
+onerror:
+    forget_run()
 
 
 include: "analytic/rules.smk"
@@ -111,6 +129,7 @@ rule all:
         TABLES,
         FIGURES,
         COLORED,
+        VIEWER_INDEX,
         "results/report.html",
     localrule: True
 

@@ -77,11 +77,13 @@ nav:
       - Real meshes and their pitfalls: real-meshes.md
       - Distortions: distortions.md
       - Segmentation: segmentation.md
+      - Thickness in 3D, the viewer: viewer.md
       - CGAL as the reference: cgal.md
       - Metrics, seeds, floors, ablation: metrics.md
       - The articulated figure: articulated-figure.md
   - Results: results.md
   - Reproducibility and invalidation: reproducibility.md
+  - Reliability under faults: reliability.md
   - Code layout: layout.md
   - API reference:
       - pipeline: api/pipeline.md

@@ -281,6 +281,18 @@ properties:
         properties:
           mesh: {type: string, default: cigar, description: The mesh.}
           distortion: {type: string, default: pose, description: "A pose distortion (pose, skeletal_pose, or pose_set for a config's pose_sets)."}
+  viewer:
+    type: object
+    description: "The 3D viewer pages (results/viewer/MESH.html, one per benchmark mesh): every estimator's values, segments and local errors on the mesh, in panels with linked cameras (docs/viewer.md)."
+    additionalProperties: false
+    default: {}
+    properties:
+      max_facets: {type: integer, minimum: 100, default: 200000, description: "A larger mesh is decimated for display only (its facets show the values of the nearest facet of the mesh); the page says so."}
+      errors:
+        type: object
+        description: "Distortion -> level whose local error R(f) of every estimator the page shows (Figures 12c and 13c), where the mesh is benchmarked at that level."
+        default: {noise: 0.001, simplification: 0.1}
+        additionalProperties: {type: number}
   segmentation:
     type: object
     description: "Section 5.4: segmentation from each method's per-facet mean (soft clustering and a k-way graph cut, as CGAL's segmentation_from_sdf_values): Figures 17 and 18, segmentation.csv."

@@ -28,6 +28,8 @@ def load_mesh(path):
     import trimesh
 
     path = Path(path)
+    if path.is_dir():
+        raise MeshError(f"{path}: is a directory: give a mesh file in it")
     if not path.is_file():
         raise MeshError(f"{path}: no such file")
     if path.stat().st_size == 0:
@@ -35,7 +37,8 @@ def load_mesh(path):
     try:
         loaded = trimesh.load(path, process=False, force="mesh")
     except Exception as error:  # noqa: BLE001 -- trimesh raises many kinds for a bad file
-        raise MeshError(f"{path}: cannot read it as a mesh ({type(error).__name__}: {error})")
+        raise MeshError(f"{path}: cannot read it as a mesh ({type(error).__name__}: {error}); "
+                        "is it complete, and in the format its extension names?") from None
     V = np.asarray(getattr(loaded, "vertices", np.empty((0, 3))))
     F = np.asarray(getattr(loaded, "faces", np.empty((0, 3))))
     if len(F) == 0:

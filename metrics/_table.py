@@ -5,7 +5,8 @@ import json
 import numpy as np
 import pandas as pd
 
-from pipeline import atomic_output
+from pipeline import atomic_output, record_sha256
+from pipeline.read_array import read_array
 
 #: Enough digits to tell any two different runs apart, few enough to stay readable.
 FLOAT_FORMAT = "%.10g"
@@ -16,6 +17,7 @@ def write_table(rows, columns, path):
     frame = pd.DataFrame(list(rows), columns=columns)
     with atomic_output(path) as temporary:
         frame.to_csv(temporary, index=False, float_format=FLOAT_FORMAT)
+    record_sha256(path)  # its readers refuse a table changed after this step (read_table)
     print(f"{len(frame)} rows -> {path}")
     return frame
 
@@ -26,8 +28,9 @@ def level_value(level):
 
 
 def load_runs(path):
-    """A ``(q, nf)`` runs array written by the estimate step."""
-    runs = np.load(path)
+    """A ``(q, nf)`` runs array written by the estimate step, checked against the SHA-256 its
+    info JSON (beside it) records."""
+    runs = read_array(path)
     if runs.ndim != 2:
         raise ValueError(f"{path}: expected a (q, nf) array, got shape {runs.shape}")
     return runs
@@ -35,8 +38,12 @@ def load_runs(path):
 
 def load_json(path):
     """The object of a JSON file (an estimate or segmentation job's ``info``)."""
-    with open(path) as handle:
-        return json.load(handle)
+    try:
+        with open(path) as handle:
+            return json.load(handle)
+    except ValueError as error:
+        raise ValueError(f"{path}: not a readable JSON file ({error}); delete it and rerun "
+                         "to compute it again") from None
 
 
 def key_columns(row):

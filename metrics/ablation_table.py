@@ -4,6 +4,7 @@ import numpy as np
 
 from metrics import accuracy, robustness
 from metrics._table import load_runs, metric_columns, tabulate
+from pipeline.read_array import read_array
 from pipeline.workflow_step import run_step
 
 COLUMNS = ["experiment", "mesh", "distortion", "level", "method", "base", "value", "left_out",
@@ -35,10 +36,10 @@ def ablation_table(rows, bases, out):
         reference = load_runs(row["reference"])
         if row.get("truth"):
             experiment = "accuracy"
-            metric = accuracy(reference, np.load(row["truth"]))
+            metric = accuracy(reference, read_array(row["truth"]))
         else:
             experiment = "floor" if row["distortion"] == "floor" else "robustness"
-            mapping = np.load(row["mapping"]) if row.get("mapping") else None
+            mapping = read_array(row["mapping"]) if row.get("mapping") else None
             metric = robustness(reference, load_runs(row["distorted"]), mapping)
         local = metric.local[np.isfinite(metric.local)]
         return {"experiment": experiment, "base": bases[row["method"]], **metric_columns(metric),

@@ -1,9 +1,9 @@
 """Workflow step: the global accuracy of every analytic reference mesh (Eq. 6, 7)."""
 
-import numpy as np
 
 from metrics import accuracy
 from metrics._table import load_runs, metric_columns, tabulate
+from pipeline.read_array import read_array
 from pipeline.workflow_step import run_step
 
 COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets", "mirror_of"]
@@ -26,7 +26,7 @@ def accuracy_table(rows, out):
     pandas.DataFrame
     """
     def values(row):
-        metric = accuracy(load_runs(row["runs"]), np.load(row["truth"]))
+        metric = accuracy(load_runs(row["runs"]), read_array(row["truth"]))
         return {**metric_columns(metric), "mirror_of": row.get("mirror_of") or ""}
 
     # the rows do not name a distortion: every one is of an undistorted reference mesh

@@ -23,6 +23,7 @@ from metrics.paper_reference import (
     paper_meshes,
     paper_source,
 )
+from pipeline.read_table import read_table
 from pipeline.workflow_step import run_step
 
 COLUMNS = ["distortion", "family", "group", "meshes", "levels", "cells", "sdf", "t",
@@ -53,7 +54,7 @@ def claims_table(robustness, meshes, out):
     pandas.DataFrame
         The table as written.
     """
-    claims = robustness_claims(pd.read_csv(robustness), Families(meshes))
+    claims = robustness_claims(read_table(robustness), Families(meshes))
     return write_table(claims.to_dict("records"), COLUMNS, out)
 
 

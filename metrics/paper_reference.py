@@ -11,6 +11,8 @@ from pathlib import Path
 
 import pandas as pd
 
+from pipeline.read_table import read_table
+
 METHODS = ("sdf", "t")
 #: The robustness rows of two independent seed sets of the undistorted mesh.
 FLOOR = "floor"
@@ -133,7 +135,7 @@ class Families:
 
     def __init__(self, meshes=None, analytic=()):
         if meshes is not None and not isinstance(meshes, pd.DataFrame):
-            meshes = pd.read_csv(meshes)
+            meshes = read_table(meshes)
         self._family, self._group = {}, {}
         self._analytic = set(analytic)
         if meshes is None:

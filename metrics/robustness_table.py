@@ -4,6 +4,7 @@ import numpy as np
 
 from metrics import robustness
 from metrics._table import load_runs, metric_columns, tabulate
+from pipeline.read_array import read_array
 from pipeline.workflow_step import run_step
 
 COLUMNS = ["mesh", "distortion", "level", "method", "value", "left_out", "facets",
@@ -29,7 +30,7 @@ def robustness_table(rows, out):
     pandas.DataFrame
     """
     def values(row):
-        mapping = np.load(row["mapping"]) if row.get("mapping") else None
+        mapping = read_array(row["mapping"]) if row.get("mapping") else None
         metric = robustness(load_runs(row["reference"]), load_runs(row["distorted"]), mapping)
         local = metric.local[np.isfinite(metric.local)]
         quantiles = np.quantile(local, [0.5, 0.9, 1.0]) if local.size else [np.nan] * 3

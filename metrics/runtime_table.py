@@ -4,6 +4,7 @@ import numpy as np
 import pandas as pd
 
 from metrics._table import load_json, tabulate
+from pipeline.read_table import read_table
 from pipeline.workflow_step import run_step
 
 COLUMNS = ["mesh", "distortion", "level", "method", "facets", "q", "n", "seconds_per_run",
@@ -28,7 +29,7 @@ def runtime_table(rows, out):
     """
     def values(row):
         info = load_json(row["info"])
-        bench = pd.read_csv(row["benchmark"], sep="\t")
+        bench = read_table(row["benchmark"], sep="\t")
         return {"facets": info["facets"], "q": info["q"], "n": info["n"],
                 # a refused mesh (its reason in skipped.csv) has no run to time
                 "seconds_per_run": float(np.mean(info["seconds"])) if "seconds" in info

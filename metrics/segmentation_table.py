@@ -3,6 +3,7 @@
 import numpy as np
 
 from metrics._table import load_json, tabulate
+from pipeline.read_array import read_array
 from pipeline.workflow_step import run_step
 from segmentation.rand_index import rand_index
 
@@ -41,13 +42,13 @@ def segmentation_table(rows, out):
     def values(row):
         info = load_json(row["info"])
         reference_segments = load_json(row["reference_info"])["segments"]
-        labels = np.load(row["labels"])
-        reference = np.load(row["reference_labels"])
-        on_reference = labels[np.load(row["mapping"])] if row.get("mapping") else labels
+        labels = read_array(row["labels"])
+        reference = read_array(row["reference_labels"])
+        on_reference = labels[read_array(row["mapping"])] if row.get("mapping") else labels
         if len(on_reference) != len(reference):
             raise ValueError(f"{row['labels']} has {len(on_reference)} labels for the "
                              f"{len(reference)} reference facets: recompute the segmentation")
-        parts = rand_index(on_reference, np.load(row["parts"])) if row.get("parts") else np.nan
+        parts = rand_index(on_reference, read_array(row["parts"])) if row.get("parts") else np.nan
         return {
             "facets": info["facets"], "segments": info["segments"], "clusters": info["clusters"],
             "reference_segments": reference_segments,

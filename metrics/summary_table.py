@@ -38,6 +38,7 @@ from metrics.paper_reference import (
 )
 from metrics.summary_ranking import ranking_rows
 from metrics.summary_rows import COLUMNS, PaperRows
+from pipeline.read_table import read_table
 from pipeline.workflow_step import run_step
 
 __all__ = ["COLUMNS", "summary_table"]
@@ -85,9 +86,9 @@ def summary_table(accuracy, instability, robustness, scaling, typical, grid, rem
         One row per quantity and method: ``quantity, method, paper, ours, unit, family,
         our_meshes, paper_meshes, comparable, note``.
     """
-    every_acc, every_ins = pd.read_csv(accuracy), pd.read_csv(instability)
-    acc, ins, sca = _sdf_and_t(every_acc), _sdf_and_t(every_ins), _sdf_and_t(pd.read_csv(scaling))
-    rob = pd.read_csv(robustness)
+    every_acc, every_ins = read_table(accuracy), read_table(instability)
+    acc, ins, sca = _sdf_and_t(every_acc), _sdf_and_t(every_ins), _sdf_and_t(read_table(scaling))
+    rob = read_table(robustness)
     bench = benchmark_rows(rob)
     families = Families(meshes, analytic=set(acc["mesh"]) | set(grid))
     rows = PaperRows(families, floor_rows(rob))
@@ -279,7 +280,7 @@ def segment_counts(rows, segmentation, noisy):
     """
     found = pd.DataFrame()
     if segmentation is not None and noisy:
-        table = pd.read_csv(segmentation)
+        table = read_table(segmentation)
         found = table[(table["mesh"] == noisy["mesh"]) & (table["distortion"] == "noise")
                       & np.isclose(table["level"], float(noisy["noise"]))]
     if found.empty:

@@ -1,7 +1,9 @@
 """Write a file all at once or not at all."""
 
 import contextlib
+import errno
 import os
+import shutil
 import tempfile
 from pathlib import Path
 
@@ -25,7 +27,10 @@ def atomic_output(path):
     )
     os.close(handle)
     try:
-        yield Path(temporary)
+        try:
+            yield Path(temporary)
+        except OSError as error:
+            raise _named(error, path) from None
         # mkstemp makes the file private; give it the mode a plain open() would
         umask = os.umask(0)
         os.umask(umask)
@@ -34,3 +39,14 @@ def atomic_output(path):
     finally:
         if os.path.exists(temporary):
             os.remove(temporary)
+
+
+def _named(error, path):
+    """``error``, or ENOSPC named with ``path`` when the disk is full: numpy's short writes
+    say only "6240 requested and 4592 written"."""
+    if error.errno not in (None, errno.ENOSPC):
+        return error
+    if error.errno is None and shutil.disk_usage(path.parent).free > (1 << 20):
+        return error
+    return OSError(errno.ENOSPC, f"{os.strerror(errno.ENOSPC)}: {path} ({error}); free some "
+                   "space, then run again")

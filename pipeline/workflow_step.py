@@ -12,6 +12,7 @@ Snakemake job at the same time.
 
 import contextlib
 import os
+import signal
 import sys
 import time
 import traceback
@@ -29,7 +30,8 @@ def run_step(snakemake, main):
 
     The log's first line names the lock (its SHA-256) and the versions of the libraries that
     move the numbers. Exits with status 1 after writing ``error: <message>`` as the last line
-    of the log when ``main`` raises one of :data:`EXPECTED`.
+    of the log when ``main`` raises one of :data:`EXPECTED`, or when the process computing it
+    is killed (:func:`_watched`).
 
     Parameters
     ----------
@@ -41,27 +43,18 @@ def run_step(snakemake, main):
     log = snakemake.log[0] if len(snakemake.log) else None
     threads = str(max(1, int(getattr(snakemake, "threads", 1) or 1)))
     os.environ["THICKNESS_THREADS"] = threads
-    code = 0
-    with (
-        open(log, "w", buffering=1) if log else contextlib.nullcontext() as stream,
-        contextlib.redirect_stdout(stream or sys.stdout),
-        contextlib.redirect_stderr(stream or sys.stderr),
-    ):
-        # which lock and library versions computed this output (README "Reproducibility")
-        print(environment_log_line())
-        began = time.perf_counter()
-        try:
-            main(snakemake)
-            print(f"done in {time.perf_counter() - began:.2f} s")
-        except EXPECTED as error:
-            message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
-            print(f"error: {message}")
-            code = 1
-        # Any other error is a bug: its traceback goes to the job's log (where Snakemake
-        # points), its last line to the console, and the job fails with status 1.
-        except Exception:  # noqa: BLE001 - every bug must end in the log, not only expected ones
-            traceback.print_exc()
-            code = 1
+    try:
+        with (
+            open(log, "w", buffering=1) if log else contextlib.nullcontext() as stream,
+            contextlib.redirect_stdout(stream or sys.stdout),
+            contextlib.redirect_stderr(stream or sys.stderr),
+        ):
+            # which lock and library versions computed this output (README "Reproducibility")
+            print(environment_log_line())
+            code = _watched(main, snakemake)
+    except OSError as error:  # the log itself cannot be written (a full disk)
+        print(f"error: cannot write the log {log}: {error.strerror or error}", file=sys.__stderr__)
+        sys.exit(1)
     if code:
         if log:
             # Snakemake shows the log path; also say the one line on the console.
@@ -69,3 +62,70 @@ def run_step(snakemake, main):
                 lines = handle.read().strip().splitlines()
             print(lines[-1] if lines else "error", file=sys.stderr)
         sys.exit(code)
+
+
+def _compute(main, snakemake):
+    """Run ``main`` and return the step's exit status, its outcome the log's last line."""
+    began = time.perf_counter()
+    try:
+        main(snakemake)
+        outcome, code = f"done in {time.perf_counter() - began:.2f} s", 0
+    except EXPECTED as error:
+        message = str(error).strip().splitlines()[0] if str(error).strip() else type(error).__name__
+        outcome, code = f"error: {message}", 1
+    # Any other error is a bug: its traceback goes to the job's log (where Snakemake points),
+    # its last line to the console, and the job fails with status 1.
+    except Exception:  # noqa: BLE001 - every bug must end in the log, not only expected ones
+        outcome, code = traceback.format_exc().rstrip(), 1
+    _say(outcome)
+    return code
+
+
+def _say(line):
+    """Print the step's last line to its log, or to the console if the log cannot take it."""
+    try:
+        print(line, flush=True)
+    except OSError as error:  # a full disk: the job's own stderr still reaches Snakemake
+        print(f"{line.splitlines()[-1]} (the log could not be written: {error.strerror})",
+              file=sys.__stderr__, flush=True)
+
+
+def _watched(main, snakemake):
+    """Compute in a child process, so that a SIGKILL of the work (the OOM killer picks the
+    process that grew) still leaves a last line in the log saying so; return its status."""
+    if not hasattr(os, "fork"):
+        return _compute(main, snakemake)
+    sys.stdout.flush()
+    sys.stderr.flush()
+    began = time.perf_counter()
+    child = os.fork()
+    if child == 0:
+        code = 1
+        try:
+            _die_with_parent()
+            code = _compute(main, snakemake)
+            sys.stdout.flush()
+            sys.stderr.flush()
+        finally:  # the child never returns into the parent's code
+            os._exit(code)
+    # Snakemake stops a job with SIGTERM (Ctrl-C, a failing sibling): pass it on.
+    for stop in (signal.SIGTERM, signal.SIGINT):
+        signal.signal(stop, lambda number, _frame: os.kill(child, number))
+    _, status = os.waitpid(child, 0)
+    if os.WIFSIGNALED(status):
+        name = signal.Signals(os.WTERMSIG(status)).name
+        _say(f"error: the step was killed by {name} after {time.perf_counter() - began:.1f} s "
+             "(the OOM killer, a user or the scheduler); the next run computes it again")
+        return 1
+    return os.WEXITSTATUS(status)
+
+
+def _die_with_parent():
+    """Have the kernel kill this child when the job's process dies, so no orphan writes on."""
+    if not sys.platform.startswith("linux"):
+        return
+    import ctypes
+
+    PR_SET_PDEATHSIG = 1
+    with contextlib.suppress(OSError, AttributeError):
+        ctypes.CDLL(None, use_errno=True).prctl(PR_SET_PDEATHSIG, signal.SIGKILL)

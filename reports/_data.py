@@ -3,19 +3,20 @@
 import numpy as np
 
 from metrics import robustness
+from pipeline.read_array import read_array
 
 
 def facet_means(path):
     """Per-facet mean over the runs of a ``(q, nf)`` runs file."""
-    runs = np.load(path)
+    runs = read_array(path)
     with np.errstate(invalid="ignore"):
         return np.nanmean(runs, axis=0) if np.isfinite(runs).any() else runs[0]
 
 
 def local_error(reference, distorted, mapping=None):
     """Local error R(f) (fraction) over the reference facets, NaN where left out."""
-    m = np.load(mapping) if mapping else None
-    return robustness(np.load(reference), np.load(distorted), m).local
+    m = read_array(mapping) if mapping else None
+    return robustness(read_array(reference), read_array(distorted), m).local
 
 
 def floor_by_mesh(robustness_table):

@@ -375,3 +375,60 @@ def figure_args(wildcards):
 
 def figure_modules(wildcards):
     return figure_code(wildcards.figure)
+
+
+# The 3D viewer (results/viewer/, docs/viewer.md): one page per benchmark mesh from the runs
+# that exist, and an index; the report links each figure to the pages of its meshes.
+VIEWER = config["viewer"]
+VIEWER_MESHES = list(
+    dict.fromkeys(
+        list(PLANNED["benchmark_meshes"])
+        + [m for m in (SEG.get("parts_mesh"), SEG["figure"]["mesh"]) if m]
+    )
+)
+VIEWER_INDEX = "results/viewer/index.html"
+
+
+def _viewer_errors(mesh):
+    return [
+        {"label": f"{d} {l}", "method": method, **_pair(mesh, d, l, method)}
+        for d, level in VIEWER["errors"].items()
+        for m, dd, l in DISTORTED
+        if m == mesh and dd == d and float(l) == float(level)
+        for method in METHODS
+    ]
+
+
+def viewer_params(wildcards):
+    """What the page of ``{mesh}`` shows: every method's runs, its segments, parts, errors."""
+    mesh = wildcards.mesh
+    segmented = (mesh, "none", "") in SEGMENTATION_CASES
+    return {
+        "mesh": mesh,
+        "ply": f"results/meshes/{mesh}/reference.ply",
+        "runs": _reference_runs(mesh),
+        "truth": f"results/truth/{mesh}.npy" if MESHES[mesh]["kind"] == "analytic" else None,
+        "segments": (
+            {m: segment_path(mesh, "none", "", m) for m in METHODS} if segmented else None
+        ),
+        "parts": f"results/truth/{mesh}.parts.npy" if mesh == SEG.get("parts_mesh") else None,
+        "errors": _viewer_errors(mesh),
+        "max_facets": VIEWER["max_facets"],
+        "links": [["the report", "../report.html"], ["every mesh", "index.html"]],
+    }
+
+
+def viewer_files(wildcards):
+    return _files(viewer_params(wildcards))
+
+
+VIEWER_PAGES = {m: f"results/viewer/{m}.html" for m in VIEWER_MESHES}
+#: Figure -> the viewer pages of the benchmark meshes it reads (its report section links them).
+FIGURE_VIEWERS = {
+    name: [
+        [m, f"viewer/{m}.html"]
+        for m in VIEWER_MESHES
+        if any(f"/{m}/" in p or p.endswith(f"/{m}.npy") for p in _files(FIGURE_ARGS.get(name, {})))
+    ]
+    for name in FIGURE_NAMES
+}

@@ -4,6 +4,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 
 from metrics import histogram, instability, shared_bins
+from pipeline.read_array import read_array
 from reports.style import (
     METHOD_COLOR,
     METHOD_LABEL,
@@ -30,8 +31,8 @@ def fig07_sphere_torus(panels, png, pdf):
     """
     figure, axes = plt.subplots(1, len(panels), figsize=(7.4 * len(panels), 4.6), squeeze=False)
     for ax, panel in zip(axes[0], panels):
-        truth = np.load(panel["truth"])
-        means = {m: np.nanmean(np.load(p), axis=0) for m, p in panel["runs"].items()}
+        truth = read_array(panel["truth"])
+        means = {m: np.nanmean(read_array(p), axis=0) for m, p in panel["runs"].items()}
         edges = shared_bins(np.concatenate(list(means.values())), truth, bins=48)
         for method, mu in means.items():
             mass, _ = histogram(mu, edges)
@@ -39,7 +40,7 @@ def fig07_sphere_torus(panels, png, pdf):
                 spread = "$I^q$ 0 by construction"
             else:
                 spread = (f"$I^q$ = "
-                          f"{100 * instability(np.load(panel['runs'][method])).global_value:.2f}%")
+                          f"{100 * instability(read_array(panel['runs'][method])).global_value:.2f}%")
             ax.stairs(100 * mass, edges, fill=True, alpha=0.18, color=METHOD_COLOR[method])
             ax.stairs(100 * mass, edges, lw=1.6, color=METHOD_COLOR[method],
                       ls=linestyle(method),

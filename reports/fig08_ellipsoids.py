@@ -4,10 +4,10 @@ import textwrap
 
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 from matplotlib.colors import ListedColormap
 from matplotlib.patches import Patch, Rectangle
 
+from pipeline.read_table import read_table
 from reports.style import ERROR_CMAP, METHOD_COLOR, METHOD_LABEL, save_figure
 
 #: Maps per row of the figure: a run of 4 to 6 methods keeps its maps legible.
@@ -33,11 +33,11 @@ def fig08_ellipsoids(accuracy, meshes, png, pdf, methods=("t", "sdf")):
     methods : sequence of str
         The run's methods, in the order drawn.
     """
-    acc = pd.read_csv(accuracy)
+    acc = read_table(accuracy)
     if "mirror_of" not in acc:
         acc["mirror_of"] = ""
     acc["mirror_of"] = acc["mirror_of"].astype(object).where(acc["mirror_of"].notna(), "")
-    grid = pd.read_csv(meshes).dropna(subset=["lambda", "mu"])[["mesh", "lambda", "mu"]]
+    grid = read_table(meshes).dropna(subset=["lambda", "mu"])[["mesh", "lambda", "mu"]]
     data = acc.merge(grid, on="mesh")
     methods = [m for m in methods if (data["method"] == m).any()]
     lams, mus = np.sort(grid["lambda"].unique()), np.sort(grid["mu"].unique())

@@ -2,9 +2,10 @@
 
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 
 from metrics import instability
+from pipeline.read_array import read_array
+from pipeline.read_table import read_table
 from reports._data import positive
 from reports.style import (
     BY_CONSTRUCTION,
@@ -47,7 +48,7 @@ def fig09_instability(table, mesh, runs, png, pdf, meshes=None):
         ``meshes.csv``: panel (a) colours each mesh by its collection, else its family
         (analytic, mechanical, organic, ...), one colour of the tab10 map per group.
     """
-    data = pd.read_csv(table)
+    data = read_table(table)
     data = data[data["distortion"] == "none"]
     pivot = data.pivot_table(index="mesh", columns="method", values="value") * 100
     methods = [m for m in METHOD_COLOR if m in pivot.columns]  # registry, then variants
@@ -89,7 +90,7 @@ def _paper_panels(a, b, data, pivot, mesh, runs, meshes):
     a.set_title(f"(a) global instability $I^q$ per mesh: mean {pair['t'].mean():.2f}% (t), "
                 f"{pair['sdf'].mean():.2f}% (" + r"$\delta_{SDF}$)")
     legend_below(a, columns=1, offset=0.13)
-    local = {m: 100 * instability(np.load(runs[m])).local for m in ("t", "sdf")}
+    local = {m: 100 * instability(read_array(runs[m])).local for m in ("t", "sdf")}
     keep = np.isfinite(local["t"]) & np.isfinite(local["sdf"]) & (local["t"] > 0) & (local["sdf"] > 0)
     above = np.mean(local["sdf"][keep] > local["t"][keep]) * 100 if keep.any() else np.nan
     b.scatter(local["t"][keep], local["sdf"][keep], s=3, alpha=0.35, color=METHOD_COLOR["sdf"],
@@ -147,7 +148,7 @@ def _groups(meshes, names):
     mechanical, organic, ...), else its collection, else "real" or "meshes"."""
     label = {}
     if meshes is not None:
-        table = pd.read_csv(meshes, keep_default_na=False)
+        table = read_table(meshes, keep_default_na=False)
         for _, row in table.iterrows():
             family = row.get("family") or ""
             label[row["mesh"]] = (family if family not in ("", "real") else

@@ -6,6 +6,7 @@ from matplotlib.colors import Normalize
 
 from meshes.read_ply import read_ply
 from metrics import robustness
+from pipeline.read_array import read_array
 from reports._data import facet_means
 from reports.render import draw_mesh
 from reports.style import METHOD_LABEL, THICKNESS_CMAP, save_figure
@@ -39,8 +40,8 @@ def fig10_poses(mesh, poses, methods, png, pdf):
             mappable = draw_mesh(ax, V, F, v, norm, THICKNESS_CMAP, elevation=15, azimuth=-75)
             title = f"{METHOD_LABEL[method]}, {pose['label']}"
             if column:
-                error = robustness(np.load(poses[0]["runs"][method]),
-                                   np.load(pose["runs"][method])).global_value
+                error = robustness(read_array(poses[0]["runs"][method]),
+                                   read_array(pose["runs"][method])).global_value
                 title += f"\nR = {100 * error:.2f}%"
             ax.set_title(title, fontsize=9)
             axes.append(ax)

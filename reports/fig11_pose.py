@@ -2,9 +2,9 @@
 
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 
 from distortions import pose_distortions
+from pipeline.read_table import read_table
 from reports._data import floor_by_mesh, local_error, positive
 from reports.style import (
     ERROR_UNIT,
@@ -39,7 +39,7 @@ def fig11_pose(table, poses, png, pdf):
         "distorted": path}} of every pose.
     png, pdf : str or Path
     """
-    everything = pd.read_csv(table)
+    everything = read_table(table)
     floor = floor_by_mesh(everything)
     data = everything[everything["distortion"].isin(pose_distortions())]
     pivot = data.pivot_table(index=["mesh", "distortion", "level"], columns="method",

@@ -2,10 +2,10 @@
 
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 from matplotlib.colors import Normalize
 
 from meshes.read_ply import read_ply
+from pipeline.read_table import read_table
 from reports._data import floor_by_mesh, local_error, positive
 from reports.render import draw_mesh
 from reports.style import (
@@ -61,7 +61,7 @@ def fig16_remeshing(mesh, reference_ply, cases, shown, png, pdf, colored, table=
                    ls=styles[i % len(styles)], weights=np.full(kept.size, 100.0 / local.size),
                    label=f"{METHOD_LABEL[method]}, {case['distortion']} {case['level']}: "
                          f"global {np.nanmean(local):.2f}%, max {np.nanmax(local):.1f}%")
-    floor = floor_by_mesh(pd.read_csv(table)) if table else {}
+    floor = floor_by_mesh(read_table(table)) if table else {}
     for method in dict.fromkeys(m for case in cases for m in case["runs"]):
         if (mesh, method) in floor and not deterministic(method):
             a.axvline(100 * floor[(mesh, method)], color=METHOD_COLOR[method], lw=1.0,

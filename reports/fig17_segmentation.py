@@ -3,11 +3,11 @@
 import json
 
 import matplotlib.pyplot as plt
-import numpy as np
 from matplotlib.colors import Normalize
 
 from meshes.read_ply import read_ply
 from metrics.paper_reference import PAPER_SEGMENTATION
+from pipeline.read_array import read_array
 from reports.render import draw_mesh
 from reports.style import METHOD_LABEL, save_figure
 from segmentation.write_segment_ply import write_segment_ply
@@ -40,7 +40,7 @@ def fig17_segmentation(mesh, noise, cases, methods, png, pdf, colored=None):
                                          ("noisy", f"noise s = {100 * noise:g}%")]):
         V, F = read_ply(cases[case]["ply"])
         for column, method in enumerate(methods):
-            labels = np.load(cases[case]["segments"][method]["labels"])
+            labels = read_array(cases[case]["segments"][method]["labels"])
             if colored:
                 write_segment_ply(colored[case][method], V, F, labels)
             with open(cases[case]["segments"][method]["info"]) as handle:

@@ -1,10 +1,10 @@
 """Figure 18: how the number of segments changes under smoothing and simplification."""
 
 import matplotlib.pyplot as plt
-import pandas as pd
 
 from distortions import level_label
 from metrics.paper_reference import PAPER_FIGURES, in_words
+from pipeline.read_table import read_table
 from reports.style import (
     MARKERS,
     METHOD_COLOR,
@@ -30,7 +30,7 @@ def fig18_segment_counts(table, meshes, distortions, png, pdf):
         One panel each (the paper: smoothing and simplification).
     png, pdf : str or Path
     """
-    data = pd.read_csv(table)
+    data = read_table(table)
     data = data[data["mesh"].isin(meshes)]
     figure, axes = plt.subplots(1, len(distortions), figsize=(6 * len(distortions), 5.2),
                                 squeeze=False)

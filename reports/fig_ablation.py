@@ -2,9 +2,9 @@
 
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 
 import distortions
+from pipeline.read_table import read_table
 from reports.style import (
     ERROR_UNIT,
     METHOD_COLOR,
@@ -30,7 +30,7 @@ def fig_ablation(table, png, pdf):
         ``ablation.csv``.
     png, pdf : str or Path
     """
-    data = pd.read_csv(table)
+    data = read_table(table)
     robust = data[data["experiment"] == "robustness"]
     floor = data[data["experiment"] == "floor"]
     accurate = data[data["experiment"] == "accuracy"]

@@ -2,12 +2,12 @@
 
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 from matplotlib import colormaps
 from matplotlib.colors import LogNorm
 
 import distortions
 from meshes.read_ply import read_ply
+from pipeline.read_table import read_table
 from reports._data import floor_by_mesh, local_error, positive
 from reports.render import draw_mesh
 from reports.style import (
@@ -51,7 +51,7 @@ def fig_distortion(title, distortion, table, closeup, png, pdf, colored):
     colored : str or Path
         PLY of panel (c), for MeshLab.
     """
-    everything = pd.read_csv(table)
+    everything = read_table(table)
     floor = floor_by_mesh(everything)
     data = everything[everything["distortion"] == distortion]
     figure = plt.figure(figsize=(17, 5.3))

@@ -1,8 +1,8 @@
 """Runtime figure: seconds per run of each method against the facet count."""
 
 import matplotlib.pyplot as plt
-import pandas as pd
 
+from pipeline.read_table import read_table
 from reports.style import METHOD_COLOR, METHOD_LABEL, legend_below, save_figure
 
 
@@ -15,7 +15,7 @@ def fig_runtime(table, png, pdf):
         ``runtime.csv``.
     png, pdf : str or Path
     """
-    data = pd.read_csv(table)
+    data = read_table(table)
     figure, ax = plt.subplots(figsize=(7.5, 5.4))
     for method, rows in data.groupby("method", sort=False):
         ax.scatter(rows["facets"], rows["seconds_per_run"], s=14, alpha=0.7,

@@ -2,9 +2,9 @@
 
 import matplotlib.pyplot as plt
 import numpy as np
-import pandas as pd
 
 from distortions import level_label
+from pipeline.read_table import read_table
 from reports.style import METHOD_COLOR, METHOD_LABEL, linestyle, save_figure
 
 
@@ -22,7 +22,7 @@ def fig_segmentation_parts(table, mesh, png, pdf):
         The mesh with ground-truth parts.
     png, pdf : str or Path
     """
-    data = pd.read_csv(table)
+    data = read_table(table)
     data = data[(data["mesh"] == mesh) & data["rand_index_parts"].notna()]
     clean = data[data["distortion"] == "none"].set_index("method")["rand_index_parts"]
     distortions = [d for d in data["distortion"].unique() if d != "none"]

@@ -13,11 +13,11 @@ import html
 import platform
 from pathlib import Path
 
-import pandas as pd
 import yaml
 
 from metrics.method_names import html_label
 from pipeline import atomic_output
+from pipeline.read_table import read_table
 from pipeline.software_environment import LOCK
 from pipeline.workflow_step import run_step
 from reports.caption_text import CaptionData
@@ -37,7 +37,7 @@ __native__ = {"sources": ["templates/report.html.j2", "templates/report.css"]}
 
 
 def report_html(figures, tables, config, names, out, configfiles=(), invocation_started=None,
-                lock=LOCK, logs=None):
+                lock=LOCK, logs=None, viewers=None):
     """Write the report: summary table, every figure with its caption, config, versions.
 
     Captions say what the paper found (SPEC section 9) and what we measured, with our
@@ -64,18 +64,22 @@ def report_html(figures, tables, config, names, out, configfiles=(), invocation_
     logs : str or Path, optional
         The jobs' log folder (``results/logs``): the page says which locks their first lines
         name, so results computed under another environment show.
+    viewers : dict, optional
+        Figure name -> ``[mesh, page]`` pairs: the 3D viewer pages (relative to the report)
+        of the meshes the figure shows, linked under it; the navigation links their index.
     """
-    t = {name: pd.read_csv(path) for name, path in tables.items()}
+    t = {name: read_table(path) for name, path in tables.items()}
     ranking = ranking_rows(t.get("summary"))
     claims = claims_rows(t.get("claims"))
     page = render(
         run=_run_facts(t, config, invocation_started),
         nav=_navigation(figures, len(ranking) > 0, bool(claims)),
+        viewer_index="viewer/index.html" if viewers is not None else None,
         sdf=html_label("sdf"),
         summary=summary_rows(t["summary"], t.get("runtime")) if "summary" in t else None,
         ranking=ranking_section(ranking) if len(ranking) else None,
         claims=claims,
-        figures=_figures(figures, CaptionData(t, names, config)),
+        figures=_figures(figures, CaptionData(t, names, config), viewers or {}),
         tables={"listing": [(n, len(f)) for n, f in t.items()],
                 "skipped": _frame(t["skipped"])} if "skipped" in t else None,
         configfiles=configfiles,
@@ -98,15 +102,17 @@ def render(**context):
     return environment.get_template("report.html.j2").render(css=css, **context)
 
 
-def _figures(figures, data):
-    """Each figure of the page: name, title, PNG (base64), caption (HTML), documentation."""
+def _figures(figures, data, viewers):
+    """Each figure of the page: name, title, PNG (base64), caption (HTML), documentation, the
+    viewer pages of its meshes."""
     out = []
     for name, path in figures.items():
         entry = figure(name)
         caption = html_caption(name, data) if entry else ""
         out.append({"name": name, "title": entry.title if entry else name,
                     "png": base64.b64encode(Path(path).read_bytes()).decode("ascii"),
-                    "caption": caption, "docs": entry.docs if entry else None})
+                    "caption": caption, "docs": entry.docs if entry else None,
+                    "viewers": viewers.get(name, [])})
     return out
 
 
@@ -165,7 +171,8 @@ def _main(snakemake):
     figures = dict(zip(snakemake.params.figures, snakemake.input.figures))
     report_html(figures, tables, snakemake.params.config, snakemake.params.names,
                 snakemake.output[0], snakemake.params.configfiles,
-                snakemake.params.invocation_started, logs=snakemake.params.logs)
+                snakemake.params.invocation_started, logs=snakemake.params.logs,
+                viewers=snakemake.params.viewers)
 
 
 if "snakemake" in globals():

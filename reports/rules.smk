@@ -66,10 +66,45 @@ for _name in OWN_PLY_FIGURES:
             "draw_figure.py"
 
 
+rule viewer:
+    input:
+        viewer_files,
+    output:
+        "results/viewer/{mesh}.html",
+    log:
+        "results/logs/viewer/{mesh}.log",
+    wildcard_constraints:
+        mesh=alternatives(VIEWER_MESHES),
+    localrule: True
+    params:
+        page=viewer_params,
+        code=step_code("viewer_page.py"),
+    script:
+        "viewer_page.py"
+
+
+rule viewer_index:
+    input:
+        list(VIEWER_PAGES.values()),
+    output:
+        VIEWER_INDEX,
+    log:
+        "results/logs/viewer/index.log",
+    localrule: True
+    params:
+        meshes=[
+            {"name": m, "page": f"{m}.html", "facets": MESHES[m]["facets"]} for m in VIEWER_MESHES
+        ],
+        code=step_code("viewer_index.py"),
+    script:
+        "viewer_index.py"
+
+
 rule report_html:
     input:
         figures=[f"results/figures/{name}.png" for name in FIGURE_NAMES],
         tables=TABLES,
+        viewer=VIEWER_INDEX,
     output:
         "results/report.html",
     log:
@@ -91,6 +126,7 @@ rule report_html:
             "k_sweep": FIG["k_sweep"] if K_SWEEP else None,
             "segmentation_figure": SEG["figure"],
         },
+        viewers=FIGURE_VIEWERS,
         code=step_code("report_html.py"),
     script:
         "report_html.py"

@@ -8,6 +8,7 @@ import numpy as np
 
 from meshes.read_ply import read_ply
 from pipeline import atomic_output
+from pipeline.read_array import read_array
 from pipeline.workflow_step import run_step
 from segmentation.cgal_segmentation import cgal_segmentation
 from segmentation.fill_missing_values import fill_missing_values
@@ -45,7 +46,7 @@ def segment_runs(mesh, runs, labels_out, info_out, *, clusters, smoothing_lambda
     (nf,) int64
     """
     V, F = read_ply(mesh)
-    values = np.load(runs)
+    values = read_array(runs)
     if values.ndim != 2 or values.shape[1] != len(F):
         raise ValueError(f"{runs} holds shape {values.shape}, not (q, {len(F)}) for the "
                          f"{len(F)} facets of {mesh}: recompute the runs")

@@ -1,5 +1,6 @@
 """The ``thickness`` command line: outputs, summary, and one-line errors."""
 
+import json
 import re
 import subprocess
 import sys
@@ -48,6 +49,18 @@ def test_both_methods_write_values_and_colored_meshes(torus_file, tmp_path):
     # progress for each stage, on stderr
     assert "t: cone rounds" in result.stderr and "t: queries" in result.stderr
     assert "sdf: facets cast" in result.stderr
+
+
+def test_view_writes_the_viewer_page_with_a_layer_per_method(torus_file, tmp_path):
+    page = tmp_path / "torus.html"
+    result = _thickness(torus_file, "--method", "sdf,trimesh_ray", "--view", page, *FAST)
+    assert result.returncode == 0, result.stderr
+    assert f"wrote {page} (480 facets drawn" in result.stdout
+    text = page.read_text()
+    manifest = json.loads(re.search(r'id="viewer-manifest" type="application/json">(.*?)</script>',
+                                    text).group(1))
+    assert [layer["name"] for layer in manifest["layers"]] == ["δ_SDF", "trimesh ray"]
+    assert manifest["facets"] == manifest["facets_original"] == 480
 
 
 def test_a_mesh_too_large_for_the_memory_allowed_is_refused_before_any_work(torus_file, tmp_path):
@@ -113,6 +126,8 @@ def test_a_shared_mesh(shared_meshes, tmp_path):
         ("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", [], "face index outside"),
         ("mesh", ["--out", "x.txt"], "--out must end in .npy or .csv"),
         ("mesh", ["--colored", "x.obj"], "--colored must end in .ply"),
+        ("mesh", ["--view", "x.png"], "--view must end in .html"),
+        ("mesh", ["--view", "x.html", "--view-max-facets", "5"], "--view-max-facets must be at least 100"),
         ("mesh", ["--runs", "0"], "--runs must be at least 1"),
         ("mesh", ["--k", "0", "--method", "t"], "k must be"),
         ("mesh", ["--normals", "x"], "--normals must be 'facet' or 'vertex', got 'x'"),

@@ -79,6 +79,12 @@ def build_parser():
     parser.add_argument("--colored", type=Path,
                         help="PLY coloured by thickness (viridis); with several methods, one "
                         "file per method named STEM_METHOD.ply (STEM_t.ply, STEM_sdf.ply)")
+    parser.add_argument("--view", type=Path, metavar="PAGE.html",
+                        help="an interactive 3D page of the mesh coloured by each method, "
+                        "panels side by side with linked cameras (opens from disk, no server)")
+    parser.add_argument("--view-max-facets", type=int, default=200_000, metavar="N",
+                        help="draw a larger mesh decimated to N facets in --view (default "
+                        "200000)")
     parser.add_argument("--threads", type=int, help="ray-casting threads (default: every core)")
     parser.add_argument("--max-memory", metavar="SIZE",
                         help="refuse, before any work, a mesh whose estimate would need more "
@@ -208,6 +214,10 @@ def _run(args):
         raise ValueError(f"--out must end in .npy or .csv, got {args.out.name}")
     if args.colored is not None and args.colored.suffix.lower() != ".ply":
         raise ValueError(f"--colored must end in .ply, got {args.colored.name}")
+    if args.view is not None and args.view.suffix.lower() not in (".html", ".htm"):
+        raise ValueError(f"--view must end in .html, got {args.view.name}")
+    if args.view_max_facets < 100:
+        raise ValueError(f"--view-max-facets must be at least 100, got {args.view_max_facets}")
     if args.threads is not None:
         if args.threads < 1:
             raise ValueError(f"--threads must be at least 1, got {args.threads}")
@@ -240,9 +250,24 @@ def _run(args):
                 path = path.with_name(f"{path.stem}_{method}{path.suffix}")
             low, high = write_colored_ply(path, V, F, values)
             print(f"wrote {path} (viridis, {method} from {low:.6g} to {high:.6g})")
+    if args.view is not None:
+        _write_view(args, V, F, results)
     print(f"done in {time.perf_counter() - began:.1f} s, peak memory "
           f"{format_size(process_peak_bytes())}")
     return 0
+
+
+def _write_view(args, V, F, results):
+    from meshes.viewer import Layer, write_viewer_page
+
+    layers = [Layer(estimators.plain_label(m), "thickness", values) for m, values in results.items()]
+    runs = f"the mean of {args.runs} seeded runs of" if args.runs > 1 else "one run of"
+    info = write_viewer_page(
+        args.view, V, F, layers, title=f"{args.mesh.name}: thickness in 3D",
+        max_facets=args.view_max_facets,
+        note=f"{runs} each estimator ({', '.join(results)}) from thickness {args.mesh.name}; "
+             "thickness is a radius in the mesh's units.")
+    print(f"wrote {args.view} ({info['facets']:,} facets drawn, {info['bytes'] / 1e6:.1f} MB)")
 
 
 def _check_memory(methods, facets, vertices, allowed, given):

@@ -7,3 +7,8 @@
 # changed). Snakemake's own `code` trigger is left out: it reruns a job when its script file is
 # newer than its outputs, so an edited comment, or a fresh clone, would rerun every job.
 rerun-triggers: [mtime, params, input, software-env]
+#
+# After a crash (SIGKILL, the OOM killer, a power cut) the plain command resumes: the outputs of
+# the jobs that were running are marked incomplete, and rerun instead of refused
+# (--rerun-incomplete), and the dead run's lock is removed (pipeline/run_lock.py).
+rerun-incomplete: true

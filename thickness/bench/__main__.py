@@ -21,6 +21,13 @@ memory beyond the mesh, each in a fresh process; ``--orders morton facet`` adds 
 cast in facet order (``coherent=False``) beside the default Morton order; ``--split N`` adds
 the armadillo with every facet split into ``N²``, for sizes between the powers of four.
 
+With ``--compare REV [--against REV2]`` it times two revisions in one run instead
+(:mod:`thickness.bench.compare`): REV (side A) against REV2 (side B, by default the checkout
+as it is, ``WORKTREE``), each from its own locked environment in a scratch worktree, δ_SDF
+and t on the paper's sphere and bunny_hr, ``--rounds`` rounds alternating the sides in fresh
+processes; it prints each side's minimum and median and B's median over A's. The docs' speed
+tables, and every "faster" in a commit message, come from it.
+
 The numpy implementation the core replaced is gone; its results on the test meshes are kept
 in ``tests/data/numpy_path_seed0.npz``, which ``tests/test_thickness_core.py`` compares with
 the core's.
@@ -33,7 +40,7 @@ from pathlib import Path
 import analytic
 from meshes.load_mesh import load_mesh
 from thickness import _core, estimators
-from thickness.bench import scan
+from thickness.bench import compare, scan
 from thickness.estimators.sdf.shape_diameter import sdf
 from thickness.estimators.t.robust import robust
 from thickness.rays.ray_caster import RayCaster
@@ -78,7 +85,16 @@ def main(argv=None):
                         "10,530,370 facets)")
     parser.add_argument("--orders", nargs="+", choices=("morton", "facet"), default=["morton"],
                         help="with --scan: the ray orders to measure (default morton)")
+    parser.add_argument("--compare", metavar="REV", help="time revision REV (side A) against "
+                        "--against (side B) in one run")
+    parser.add_argument("--against", metavar="REV2", default="WORKTREE",
+                        help="with --compare: side B (default: this checkout as it is)")
+    parser.add_argument("--rounds", type=int, default=5, help="with --compare: rounds per side")
+    parser.add_argument("--scratch", type=Path, default=Path("/tmp/thickness-bench-compare"),
+                        help="with --compare: where the revisions are checked out and built")
     args = parser.parse_args(argv)
+    if args.compare:
+        return _compare(args)
     if any(level < 0 for level in args.scan or []) or any(n < 1 for n in args.split):
         parser.error("--scan levels must be >= 0 and --split frequencies >= 1, e.g. --scan 0 1 "
                      "--split 19")
@@ -109,6 +125,22 @@ def main(argv=None):
                                                                 return_info=True)
                 print(f"{name:24} {len(F):>7} {method:16} {'-':>7} {'-':>5} {info['rays']:>10} "
                       f"{info['seconds']:>7.2f} {'-':>7} {'-':>9}", flush=True)
+
+def _compare(args):
+    if args.rounds < 1:
+        raise SystemExit("thickness.bench: error: --rounds must be at least 1")
+    args.scratch.mkdir(parents=True, exist_ok=True)
+    try:
+        a = compare.prepare(args.compare, args.scratch)
+        b = compare.prepare(args.against, args.scratch)
+    except ValueError as error:
+        raise SystemExit(f"thickness.bench: error: {error}") from None
+    threads = args.threads[0]
+    print(f"A: {a.revision} ({a.commit})  B: {b.revision} ({b.commit})  threads {threads}, "
+          f"{args.rounds} rounds each, alternating, each in a fresh process")
+    print(compare.HEADER, flush=True)
+    compare.compare(a, b, compare.bench_cases(SHARED_MESHES), args.scratch, args.rounds, threads)
+
 
 def _scan(args):
     for threads in args.threads:

@@ -85,6 +85,13 @@ def label(name):
     return estimator(name).LABEL
 
 
+def plain_label(name):
+    """Estimator ``name``'s label as plain Unicode text (``"δ_SDF"``, ``"t"``): its ``LABEL``
+    without the matplotlib mathtext, for pages and terminals."""
+    text = label(name).replace("$", "").replace("\\delta", "δ").replace(" (robust)", "")
+    return text.replace("_{", "_").replace("}", "")
+
+
 def deterministic(name):
     """Whether estimator ``name`` gives the same values for every seed (its ``DETERMINISTIC``)."""
     return bool(estimator(name).DETERMINISTIC)

@@ -6,7 +6,7 @@ import time
 import numpy as np
 
 from meshes.read_ply import read_ply
-from pipeline import atomic_output
+from pipeline import atomic_output, file_sha256
 from pipeline.workflow_step import run_step
 from thickness import estimators
 
@@ -101,10 +101,7 @@ def estimate_runs(mesh, runs_out, info_out, *, method, q, parameters, first_seed
     for key in infos[0]:
         if key not in summary:  # the estimator's counts, one per run
             summary[key] = [i[key] for i in infos]
-    with atomic_output(runs_out) as temporary:
-        np.save(temporary, runs)
-    with atomic_output(info_out) as temporary, open(temporary, "w") as handle:
-        json.dump(summary, handle, indent=1, default=float)
+    _write_runs(runs_out, info_out, runs, summary)
     print(f"{q} runs of {method} on {len(F)} facets in {summary['seconds_job']:.2f} s "
           f"(n={summary['n']}, k={summary['k']}) -> {runs_out}")
     return runs
@@ -116,10 +113,7 @@ def _write_refusal(runs_out, info_out, method, name, mesh, nf, q, seeds, paramet
     summary = {"method": method, "name": name or method, "mesh": str(mesh), "facets": nf,
                "q": int(q), "seeds": seeds, "parameters": parameters, "n": None, "k": None,
                "refused": reason}
-    with atomic_output(runs_out) as temporary:
-        np.save(temporary, runs)
-    with atomic_output(info_out) as temporary, open(temporary, "w") as handle:
-        json.dump(summary, handle, indent=1, default=float)
+    _write_runs(runs_out, info_out, runs, summary)
     print(f"{method} refused {mesh}: {reason}")
     return runs
 
@@ -134,5 +128,15 @@ def _main(snakemake):
     )
 
 
+def _write_runs(runs_out, info_out, runs, summary):
+    """Write the runs and their info, which records the runs' SHA-256 for their readers."""
+    with atomic_output(runs_out) as temporary:
+        np.save(temporary, runs)
+        summary["runs_sha256"] = file_sha256(temporary)
+    with atomic_output(info_out) as temporary, open(temporary, "w") as handle:
+        json.dump(summary, handle, indent=1, default=float)
+
+
 if "snakemake" in globals():
     run_step(snakemake, _main)  # noqa: F821
+

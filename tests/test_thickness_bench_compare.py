@@ -1,0 +1,25 @@
+"""The A/B bench (thickness/bench/compare.py): a side per revision, rounds interleaved."""
+
+import sys
+
+import pytest
+
+from thickness.bench import compare
+
+
+def test_an_unknown_revision_is_one_clear_error(tmp_path):
+    with pytest.raises(ValueError, match="'no-such-revision' is not a commit"):
+        compare.prepare("no-such-revision", tmp_path)
+
+
+def test_the_same_checkout_on_both_sides_times_each_side_alone(tmp_path):
+    side = compare.prepare("WORKTREE", tmp_path)
+    assert side.python == compare.Path(sys.executable)
+    import analytic
+
+    rows = compare.compare(side, side, {"sphere": analytic.sphere(10, 10)}, tmp_path, rounds=2,
+                           threads=1, methods=("sdf",))
+    (row,) = rows
+    assert row["a_min"] <= row["a_median"] and row["b_min"] <= row["b_median"]
+    assert row["ratio"] == pytest.approx(row["b_median"] / row["a_median"])
+    assert compare.format_row(row).split()[:2] == ["sphere", "sdf"]
