@@ -13,7 +13,8 @@ import shutil
 from pathlib import Path
 
 import pytest
-from repository_copy import copy_repository, snakemake
+import yaml
+from repository_copy import REPO, copy_repository, snakemake
 
 from pipeline.job_fingerprint import JobFingerprints
 
@@ -137,8 +138,8 @@ def test_a_new_distortion_runs_only_its_own_jobs(finished):
     # mapping (the stretch keeps the facets), no segmentation (segmentation.distortions
     # does not name it)
     assert {w["mesh"] for rule, w, _ in own if rule == "distort"} == {"sphere", "cigar"}
-    assert {w["method"] for rule, w, _ in own if rule == "estimate_distorted"} == {
-        "sdf", "t", "libigl_sdf", "inscribed_sphere", "cgal_sdf"}
+    methods = yaml.safe_load((REPO / "config" / "config.yaml").read_text())["methods"]
+    assert {w["method"] for rule, w, _ in own if rule == "estimate_distorted"} == set(methods)
     assert {rule for rule, _, _ in own} == {"distort", "estimate_distorted"}
     # and its robustness figure, drawn by the generic figure rule
     assert any(rule == "fig_distortion" and w["figure"] == "fig_stretch" for rule, w, _ in jobs)

@@ -63,12 +63,16 @@
   const radius = manifest.diagonal / 2 || 1;
   const camera = new THREE.PerspectiveCamera(35, 1, radius / 100, radius * 100);
   const target = new THREE.Vector3(0, 0, 0);
+  // the whole bounding sphere in view, whatever the panels' shape
   function resetView() {
-    camera.position.set(0, -radius * 2.1, radius * 0.7);
+    const half = THREE.MathUtils.degToRad(camera.fov) / 2;
+    const narrow = Math.min(half, Math.atan(Math.tan(half) * camera.aspect));
+    const distance = 1.05 * radius / Math.sin(narrow);
+    camera.position.set(0, -0.95, 0.31).normalize().multiplyScalar(distance);
     camera.up.set(0, 0, 1);
     camera.lookAt(target);
+    for (const panel of panels) panel.controls.update();
   }
-  resetView();
 
   let picked = null;  // {layer, low, high}: the facets of a histogram bin, shown in every panel
   const panels = [];
@@ -243,8 +247,10 @@
       paint(panel);
     }
     camera.updateProjectionMatrix();
+    if (!viewed) { resetView(); viewed = true; }
     renderAll();
   }
+  let viewed = false;
 
   document.getElementById("note").textContent = manifest.note +
     (nf < manifest.facets_original ? ` Drawn decimated for display: ${nf.toLocaleString()} of ${manifest.facets_original.toLocaleString()} facets, each showing the values of the nearest facet of the mesh.` : "");

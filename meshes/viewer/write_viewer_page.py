@@ -13,6 +13,9 @@ from .display_mesh import display_mesh
 
 HERE = Path(__file__).parent
 THREE = HERE / "vendor" / "three-0.187.0-orbit.iife.min.js"
+#: The page's own files: part of what a viewer job computes with (its code fingerprint).
+__native__ = {"sources": ["page.html", "viewer.js", "viewer.css",
+                          "vendor/three-0.187.0-orbit.iife.min.js"]}
 #: The kinds of layer, and how the page colours each: thickness and the local error on a
 #: continuous scale (one colour map each), segments by a categorical palette.
 KINDS = ("thickness", "error", "segments")
