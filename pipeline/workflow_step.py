@@ -109,8 +109,12 @@ def _watched(main, snakemake):
         finally:  # the child never returns into the parent's code
             os._exit(code)
     # Snakemake stops a job with SIGTERM (Ctrl-C, a failing sibling): pass it on.
+    def forward(number, _frame):
+        with contextlib.suppress(ProcessLookupError):  # the child may have ended already
+            os.kill(child, number)
+
     for stop in (signal.SIGTERM, signal.SIGINT):
-        signal.signal(stop, lambda number, _frame: os.kill(child, number))
+        signal.signal(stop, forward)
     _, status = os.waitpid(child, 0)
     if os.WIFSIGNALED(status):
         name = signal.Signals(os.WTERMSIG(status)).name
