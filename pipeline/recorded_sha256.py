@@ -8,6 +8,8 @@ import hashlib
 import json
 from pathlib import Path
 
+from .atomic_output import atomic_output
+
 
 def file_sha256(path):
     """The hex SHA-256 of the bytes of ``path``."""
@@ -27,7 +29,8 @@ def sha256_record(path):
 def record_sha256(path):
     """Record the SHA-256 of ``path`` beside it (:func:`sha256_record`); return it."""
     digest = file_sha256(path)
-    sha256_record(path).write_text(digest + "\n")
+    with atomic_output(sha256_record(path)) as temporary:
+        temporary.write_text(digest + "\n")
     return digest
 
 

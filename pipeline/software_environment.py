@@ -7,7 +7,6 @@ The workflow therefore writes, for each run, the lock's SHA-256 beside the insta
 section), and says at once when what is installed is not what the lock holds.
 """
 
-import hashlib
 import importlib.metadata
 import json
 import platform
@@ -16,6 +15,7 @@ import tomllib
 from pathlib import Path
 
 from .atomic_output import atomic_output
+from .recorded_sha256 import file_sha256
 
 #: The lock file, at the repository's root.
 LOCK = Path(__file__).resolve().parents[1] / "uv.lock"
@@ -69,7 +69,7 @@ def lock_sha256(lock=LOCK):
     lock = Path(lock)
     if not lock.is_file():
         return None
-    return hashlib.sha256(lock.read_bytes()).hexdigest()
+    return file_sha256(lock)
 
 
 def environment_log_line(lock=LOCK):

@@ -1,14 +1,11 @@
 """The 3D viewer page of one benchmark mesh, from the runs that exist (nothing recomputed)."""
 
-import warnings
-
-import numpy as np
-
 from meshes.read_ply import read_ply
 from meshes.viewer import Layer, write_viewer_page
 from metrics import robustness
 from pipeline.read_array import read_array
 from pipeline.workflow_step import run_step
+from reports._data import facet_means
 from thickness import estimators
 
 
@@ -16,12 +13,6 @@ def _label(method):
     """A registered estimator's plain label; a variant's own name."""
     return estimators.plain_label(method) if method in estimators.names() else method
 
-
-def _mean(path):
-    runs = read_array(path)
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore", RuntimeWarning)  # a facet without a value stays NaN
-        return np.nanmean(runs, axis=0)
 
 
 def viewer_page(mesh, ply, runs, out, *, truth=None, segments=None, parts=None, errors=(),
@@ -51,7 +42,7 @@ def viewer_page(mesh, ply, runs, out, *, truth=None, segments=None, parts=None, 
     links : sequence of (str, str)
     """
     V, F = read_ply(ply)
-    layers = [Layer(_label(m), "thickness", _mean(p)) for m, p in runs.items()]
+    layers = [Layer(_label(m), "thickness", facet_means(p)) for m, p in runs.items()]
     for error in errors:
         mapping = read_array(error["mapping"]) if error.get("mapping") else None
         local = robustness(read_array(error["reference"]), read_array(error["distorted"]), mapping).local

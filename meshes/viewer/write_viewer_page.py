@@ -1,6 +1,7 @@
 """Write the viewer page of one mesh and its per-facet layers."""
 
 import base64
+import html
 import json
 from dataclasses import dataclass
 from pathlib import Path
@@ -9,6 +10,7 @@ import numpy as np
 
 from pipeline import atomic_output
 
+from ..bounding_box_diagonal import bounding_box_diagonal
 from .display_mesh import display_mesh
 
 HERE = Path(__file__).parent
@@ -117,13 +119,13 @@ def write_viewer_page(path, V, F, layers, *, title, exact=None, max_facets=200_0
     manifest = {
         "title": title, "note": note, "links": [list(link) for link in links],
         "facets": len(shown_F), "facets_original": len(F), "vertices": len(shown_V),
-        "diagonal": float(np.linalg.norm(V.max(axis=0) - V.min(axis=0))),
+        "diagonal": bounding_box_diagonal(V),
         "positions": specs[0], "faces": specs[1], "original": specs[2], "layers": entries,
         "exact": specs[-1] if exact is not None else None,
     }
     page = (HERE / "page.html").read_text()
     for key, value in {
-        "TITLE": _escape(title),
+        "TITLE": html.escape(str(title)),
         "STYLE": (HERE / "viewer.css").read_text(),
         "THREE": THREE.read_text(),
         "MANIFEST": json.dumps(manifest).replace("</", "<\\/"),
@@ -138,6 +140,3 @@ def write_viewer_page(path, V, F, layers, *, title, exact=None, max_facets=200_0
     return {"facets": len(shown_F), "facets_original": len(F), "bytes": size,
             "bytes_per_facet": size / len(shown_F)}
 
-
-def _escape(text):
-    return str(text).replace("&", "&amp;").replace("<", "&lt;").replace(">", "&gt;")

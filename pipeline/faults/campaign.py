@@ -46,8 +46,7 @@ def _verdict(damaged, tables):
 def whole_run_kills(workflow, reference, kills, rng, wall):
     """SIGKILL the whole run ``kills`` times at seeded moments, the plain command after each."""
     applied, finished_first = 0, False
-    console = workflow.workdir.parent / f"{workflow.workdir.name}.console.log"
-    before = console.stat().st_size if console.is_file() else 0
+    before = workflow.console_size()
     for _ in range(kills):
         process = workflow.start()
         delay = rng.uniform(0.05, 1.0) * wall / (kills + 1)
@@ -59,9 +58,7 @@ def whole_run_kills(workflow, reference, kills, rng, wall):
             kill_group(process)
             applied += 1
     status, _ = workflow.run()
-    with open(console, errors="replace") as handle:
-        handle.seek(before)
-        released = handle.read().count("removed the lock left by run")
+    released = workflow.console_since(before).count("removed the lock left by run")
     damaged, tables = _lost(workflow, reference)
     ok = status == 0 and not damaged and not tables
     note = (f"{released} stale lock(s) removed by the resume; exit {status}"

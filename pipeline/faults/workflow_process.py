@@ -40,22 +40,32 @@ class Workflow:
         """The tables its targets name (``results/tables/NAME.csv``)."""
         return [Path(t).name for t in self.targets if t.startswith("results/tables/")]
 
+    @property
+    def console(self):
+        """The file every start appends its console output to."""
+        return self.workdir.parent / f"{self.workdir.name}.console.log"
+
+    def console_size(self):
+        return self.console.stat().st_size if self.console.is_file() else 0
+
+    def console_since(self, offset):
+        """What the runs printed after ``offset`` (a :meth:`console_size`)."""
+        with open(self.console, errors="replace") as handle:
+            handle.seek(offset)
+            return handle.read()
+
     def start(self, *extra):
         """Start it in its own process group (a kill of the group is a power cut to it)."""
         self.workdir.mkdir(parents=True, exist_ok=True)
-        with open(self.workdir.parent / f"{self.workdir.name}.console.log", "a") as log:
+        with open(self.console, "a") as log:
             return subprocess.Popen(self.command(*extra), stdout=log, stderr=subprocess.STDOUT,
                                     start_new_session=True, cwd=REPO)
 
     def run(self, *extra, timeout=3600):
         """Run it to the end; return ``(exit status, console output of this run)``."""
-        console = self.workdir.parent / f"{self.workdir.name}.console.log"
-        before = console.stat().st_size if console.is_file() else 0
-        process = self.start(*extra)
-        status = process.wait(timeout=timeout)
-        with open(console, errors="replace") as handle:
-            handle.seek(before)
-            return status, handle.read()
+        before = self.console_size()
+        status = self.start(*extra).wait(timeout=timeout)
+        return status, self.console_since(before)
 
 
 def kill_group(process):

@@ -6,6 +6,7 @@ import time
 
 import numpy as np
 
+from meshes import bounding_box_diagonal
 from thickness.check_input import check_count, check_input
 from thickness.rays.facet_frames import facet_frames
 
@@ -63,7 +64,7 @@ def libigl_sdf(V, F, *, rays=30, seed=0, return_info=False):
     if isinstance(seed, bool) or not isinstance(seed, numbers.Integral) or seed < 0:
         raise ValueError(f"seed must be an integer >= 0, got {seed!r}")
     centre = 0.5 * (V.min(axis=0) + V.max(axis=0))
-    diagonal = float(np.linalg.norm(np.ptp(V, axis=0)))
+    diagonal = bounding_box_diagonal(V)
     unit = (V - centre) / diagonal
     centroids, inward, _, degenerate = facet_frames(unit, F, 1.0)
     cast_from = np.flatnonzero(~degenerate)

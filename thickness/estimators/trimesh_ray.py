@@ -4,6 +4,7 @@ import time
 
 import numpy as np
 
+from meshes import bounding_box_diagonal
 from thickness.check_input import check_input
 from thickness.rays.facet_frames import facet_frames
 
@@ -45,7 +46,7 @@ def trimesh_ray(V, F, *, seed=0, return_info=False):
     began = time.perf_counter()
     V, F = check_input(V, F)
     mesh = trimesh.Trimesh(V, F, process=False)
-    _, _, _, degenerate = facet_frames(V, F, float(np.linalg.norm(np.ptp(V, axis=0))))
+    _, _, _, degenerate = facet_frames(V, F, bounding_box_diagonal(V))
     cast_from = np.flatnonzero(~degenerate)
     diameters = trimesh.proximity.thickness(mesh, mesh.triangles_center[cast_from],
                                             method="ray")

@@ -68,9 +68,7 @@ def local_thickness(V, F, *, resolution=64, seed=0, return_info=False):
     began = time.perf_counter()
     V, F = check_input(V, F)
     resolution = check_count("resolution", resolution, 8)
-    extent = np.ptp(V, axis=0)
-    if not extent.max() > 0:
-        raise ValueError("the mesh has a zero bounding box: all vertices coincide")
+    extent = np.ptp(V, axis=0)  # not zero: check_input refuses a mesh at one point
     voxels = int(np.prod(np.ceil(extent / (extent.max() / resolution)) + 2))
     available = available_memory()
     if available is not None and voxels * BYTES_PER_VOXEL > available:
