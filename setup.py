@@ -79,7 +79,7 @@ def build_cgal_tool(out_dir, build_temp):
     compiler = os.environ.get("CXX", "c++").split()
     # no -DNDEBUG: CGAL's own checks (preconditions, assertions) stay on, so a mesh it cannot
     # take is one line with CGAL's reason rather than undefined behaviour
-    flags = ["-std=c++17", "-O2"]
+    flags = ["-std=c++17", "-O2", "-pthread"]
     include_flags = [f"-I{d}" for d in dict.fromkeys(with_cgal[:1] + includes)]
     lib_flags = [f"-L{Path(d).parent / 'lib'}" for d in includes if (Path(d).parent / "lib").is_dir()]
     command = [*compiler, *flags, *include_flags, "-o", str(target), str(CGAL_SOURCE),

@@ -80,7 +80,10 @@ def check_mesh(V, F, *, reorient=True):
 
 def check_scale(V, F):
     """Raise a MeshError unless the facets of ``(V, F)`` have an area at a measurable scale."""
-    used = V[np.unique(F)]
+    # a mask, not np.unique: the same vertices without a sort, nor numpy.ma's import (12 ms a job)
+    in_a_facet = np.zeros(len(V), dtype=bool)
+    in_a_facet[F.ravel()] = True
+    used = V[in_a_facet]
     largest = float(np.abs(used).max())
     if largest > LARGEST_COORDINATE:
         raise MeshError(

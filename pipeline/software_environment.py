@@ -7,11 +7,11 @@ The workflow therefore writes, for each run, the lock's SHA-256 beside the insta
 section), and says at once when what is installed is not what the lock holds.
 """
 
-import importlib.metadata
 import json
+import os
 import platform
 import re
-import tomllib
+import sys
 from pathlib import Path
 
 from .atomic_output import atomic_output
@@ -75,15 +75,15 @@ def lock_sha256(lock=LOCK):
 def environment_log_line(lock=LOCK):
     """One line for a job's log: the lock's hash, Python, and :data:`KEY_PACKAGES`' versions.
 
-    Cheap (no scan of every installed package), so every job can afford it.
+    Cheap, so every job can afford it: the versions are read from the names of the
+    ``NAME-VERSION.dist-info`` folders on ``sys.path`` (the first of a name wins, as for
+    ``importlib.metadata.version``, which is imported only for a package not found so: its
+    import alone costs a job 12 ms).
     """
     digest = lock_sha256(lock) or "none (no uv.lock beside the code)"
-    versions = []
-    for name in KEY_PACKAGES:
-        try:
-            versions.append(f"{name} {importlib.metadata.version(name)}")
-        except importlib.metadata.PackageNotFoundError:
-            versions.append(f"{name} not installed")
+    found = _dist_info_versions()
+    versions = [f"{name} {found.get(normalised_name(name)) or _metadata_version(name)}"
+                for name in KEY_PACKAGES]
     return f"{LOG_PREFIX}{digest}; python {platform.python_version()}; " + ", ".join(versions)
 
 
@@ -127,12 +127,38 @@ def write_environment(path, lock=LOCK):
     return environment
 
 
+def _dist_info_versions():
+    """Normalised name -> version of the ``.dist-info`` folders on ``sys.path``, first wins."""
+    versions = {}
+    for folder in sys.path:
+        try:
+            entries = os.listdir(folder or ".")
+        except OSError:
+            continue
+        for entry in entries:
+            if entry.endswith(".dist-info"):
+                name, _, version = entry[: -len(".dist-info")].partition("-")
+                versions.setdefault(normalised_name(name), version)
+    return versions
+
+
+def _metadata_version(name):
+    import importlib.metadata
+
+    try:
+        return importlib.metadata.version(name)
+    except importlib.metadata.PackageNotFoundError:
+        return "not installed"
+
+
 def normalised_name(name):
     """PEP 503's normalised form of a distribution name."""
     return re.sub(r"[-_.]+", "-", name).lower()
 
 
 def _installed():
+    import importlib.metadata
+
     versions = {}
     for distribution in importlib.metadata.distributions():
         name = distribution.metadata["Name"]
@@ -143,6 +169,8 @@ def _installed():
 
 def _locked_versions(lock):
     """Normalised name -> set of versions the lock holds (more than one only where it forks)."""
+    import tomllib
+
     with open(lock, "rb") as handle:
         packages = tomllib.load(handle).get("package", [])
     locked = {}

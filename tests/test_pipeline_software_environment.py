@@ -72,3 +72,20 @@ def test_the_repository_environment_is_the_lock():
     assert LOCK.is_file(), "uv.lock is missing beside the code"
     mismatch = environment_mismatch(software_environment())
     assert mismatch is None, mismatch
+
+
+def test_the_log_line_reads_the_versions_importlib_metadata_gives(tmp_path, monkeypatch):
+    import importlib.metadata
+    import sys
+
+    from pipeline.software_environment import KEY_PACKAGES
+
+    line = environment_log_line()
+    for name in KEY_PACKAGES:
+        assert f"{name} {importlib.metadata.version(name)}" in line
+    # a shadowing copy later on sys.path does not win; an absent package is said so
+    (tmp_path / "numpy-0.0.1.dist-info").mkdir()
+    monkeypatch.setattr(sys, "path", [*sys.path, str(tmp_path)])
+    assert f"numpy {importlib.metadata.version('numpy')}" in environment_log_line()
+    monkeypatch.setattr("pipeline.software_environment.KEY_PACKAGES", ("no-such-package",))
+    assert environment_log_line().endswith("no-such-package not installed")

@@ -7,7 +7,7 @@ import trimesh
 import analytic
 from thickness import robust, sdf
 from thickness.bench import scan
-from thickness.bench.__main__ import bare_seconds
+from thickness.bench.__main__ import bare_seconds, main
 from thickness.bench.peak_memory import peak_memory
 
 
@@ -56,3 +56,24 @@ def test_a_split_frequency_below_one_is_refused_in_one_line(capsys):
     with pytest.raises(SystemExit) as exit_:
         main(["--split", "0"])
     assert exit_.value.code == 2 and "--split frequencies >= 1" in capsys.readouterr().err
+
+
+def test_a_mesh_file_that_is_not_there_is_refused_in_one_line(capsys, tmp_path):
+    with pytest.raises(SystemExit) as stop:
+        main(["--mesh", str(tmp_path / "nothing.obj")])
+    assert stop.value.code == 2
+    assert capsys.readouterr().err.strip().splitlines()[-1].endswith(
+        f"no mesh file {tmp_path / 'nothing.obj'}: give paths to existing mesh files")
+
+
+def test_a_mesh_file_is_timed_against_bare_embree_in_units(capsys, tmp_path):
+    import analytic
+    from meshes.write_ply import write_ply
+
+    write_ply(tmp_path / "sphere.ply", *analytic.sphere(1.0, 12, 10))
+    main(["--mesh", str(tmp_path / "sphere.ply"), "--threads", "1", "--only", "t"])
+    rows = [line.split() for line in capsys.readouterr().out.splitlines()
+            if line.startswith("sphere")]
+    assert len(rows) == 1 and rows[0][2] == "t"  # --only t: no other estimator
+    in_embree, units = float(rows[0][-2].rstrip("%")) / 100, float(rows[0][-1])
+    assert units > 1 and units * in_embree == pytest.approx(1, rel=0.02)

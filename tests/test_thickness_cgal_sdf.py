@@ -147,3 +147,23 @@ def test_a_failing_or_crashing_tool_is_a_cgal_error(sphere, monkeypatch, tmp_pat
         run_cgal("sdf", *sphere, (25, 2.0, 1))
     # CGAL's warnings are Python warnings
     assert [str(w.message) for w in seen] == (["noise"] if "warning:" in body else [])
+
+
+@needs_cgal
+@pytest.mark.parametrize("postprocess", [True, False])
+def test_the_threads_give_cgal_s_one_thread_values_bit_for_bit(monkeypatch, postprocess):
+    # an ellipsoid with an odd facet count, so the ranges of 2 and 3 threads are uneven, and its
+    # shallow bottom cap, a dish whose facets cast their rays out of the opening: no value
+    V, F = analytic.ellipsoid(0.5, 0.8, 1.0, 31, 23)
+    bowl = F[V[F].mean(axis=1)[:, 2] < -0.85]
+    for mesh in ((V, F), (V, bowl)):
+        outputs = []
+        for threads in (1, 2, 3, 64):
+            monkeypatch.setenv("THICKNESS_THREADS", str(threads))
+            values, info = cgal_sdf(*mesh, postprocess=postprocess, return_info=True)
+            outputs.append((values, info["cgal_values"], info["cgal_range"], info["no_value"]))
+        for values, cgal_values, cgal_range, no_value in outputs[1:]:
+            np.testing.assert_array_equal(values, outputs[0][0])
+            np.testing.assert_array_equal(cgal_values, outputs[0][1])
+            assert cgal_range == outputs[0][2] and no_value == outputs[0][3]
+    assert outputs[0][3] > 0  # the open copy did leave facets without a value

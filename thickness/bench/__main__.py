@@ -12,7 +12,8 @@ on 2 threads, it prints per mesh and method:
 - for every other registered estimator (libigl's SDF, the inscribed sphere, CGAL's SDF:
   :mod:`thickness.estimators`), ``core s`` is its wall time with its defaults and ``bare s``
   is empty: its rays are not cast through our core. libigl's SDF and the inscribed sphere
-  use the threads they are given (libigl its own pool); CGAL's ``sdf_values`` runs on one.
+  use the threads they are given (libigl its own pool), and so does CGAL's ``sdf_values``
+  (over ranges of facets, docs/cgal.md).
 
 With ``--scan LEVEL ...`` it measures the armadillo subdivided ``LEVEL`` times instead
 (:mod:`thickness.bench.scan`): per level and estimator, the wall time, rays per second over
@@ -20,6 +21,10 @@ the whole run against bare embreex's random inward rays on the same mesh, and th
 memory beyond the mesh, each in a fresh process; ``--orders morton facet`` adds the rays
 cast in facet order (``coherent=False``) beside the default Morton order; ``--split N`` adds
 the armadillo with every facet split into ``N²``, for sizes between the powers of four.
+
+With ``--mesh FILE ...`` it measures those files instead of the test meshes, and ``--only
+METHOD ...`` times only those registered estimators. ``units`` is ``core s / bare s``: the estimator's time in
+multiples of bare Embree's for the same rays.
 
 With ``--compare REV [--against REV2]`` it times two revisions in one run instead
 (:mod:`thickness.bench.compare`): REV (side A) against REV2 (side B, by default the checkout
@@ -92,6 +97,11 @@ def main(argv=None):
     parser.add_argument("--rounds", type=int, default=5, help="with --compare: rounds per side")
     parser.add_argument("--scratch", type=Path, default=Path("/tmp/thickness-bench-compare"),
                         help="with --compare: where the revisions are checked out and built")
+    parser.add_argument("--mesh", type=Path, nargs="+", default=[], metavar="FILE",
+                        help="these mesh files instead of the test meshes (a real mesh of 50k "
+                        "to 100k facets: ../shared/meshes/db/nefertiti_low.obj)")
+    parser.add_argument("--only", nargs="+", choices=estimators.names(), metavar="METHOD",
+                        help="time only these registered estimators (default: every one)")
     args = parser.parse_args(argv)
     if args.compare:
         return _compare(args)
@@ -100,31 +110,35 @@ def main(argv=None):
                      "--split 19")
     if args.scan or args.split:
         return _scan(args)
-    meshes = bench_meshes()
+    missing = [str(path) for path in args.mesh if not path.is_file()]
+    if missing:
+        parser.error(f"no mesh file {', '.join(missing)}: give paths to existing mesh files")
+    meshes = ({path.stem: load_mesh(path) for path in args.mesh} if args.mesh
+              else bench_meshes())
     header = (f"{'mesh':24} {'facets':>7} {'method':16} {'n':>7} {'k':>5} {'rays':>10} "
-              f"{'core s':>7} {'bare s':>7} {'in embree':>9}")
+              f"{'core s':>7} {'bare s':>7} {'in embree':>9} {'units':>6}")
     for threads in args.threads:
         os.environ["THICKNESS_THREADS"] = str(threads)
         print(f"\nthreads: {threads}")
         print(header, flush=True)
         for name, (V, F) in meshes.items():
-            for method in ("t", "sdf"):
+            for method in [m for m in ("t", "sdf") if m in (args.only or ("t", "sdf"))]:
                 estimator = robust if method == "t" else sdf
                 _, info = estimator(V, F, seed=args.seed, return_info=True)
                 rays, bare = bare_seconds(V, F, estimator, threads, seed=args.seed)
                 print(
                     f"{name:24} {len(F):>7} {method:16} {info['n']:>7} {info['k'] or '-'!s:>5} "
                     f"{rays:>10} {info['seconds']:>7.2f} {bare:>7.2f} "
-                    f"{bare / info['seconds']:>9.0%}",
+                    f"{bare / info['seconds']:>9.0%} {info['seconds'] / bare:>6.2f}",
                     flush=True,
                 )
-            for method in estimators.names():
+            for method in args.only or estimators.names():
                 if method in ("t", "sdf") or estimators.unavailable(method):
                     continue
                 _, info = estimators.estimator(method).estimate(V, F, seed=args.seed,
                                                                 return_info=True)
                 print(f"{name:24} {len(F):>7} {method:16} {'-':>7} {'-':>5} {info['rays']:>10} "
-                      f"{info['seconds']:>7.2f} {'-':>7} {'-':>9}", flush=True)
+                      f"{info['seconds']:>7.2f} {'-':>7} {'-':>9} {'-':>6}", flush=True)
 
 def _compare(args):
     if args.rounds < 1:

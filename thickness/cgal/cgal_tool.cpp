@@ -12,9 +12,10 @@
 //           exit status 0 on success, 2 on a refused mesh or a CGAL failure.
 //
 // Commands:
-//   sdf nv nf RAYS CONE_RADIANS POSTPROCESS(0|1)
+//   sdf nv nf RAYS CONE_RADIANS POSTPROCESS(0|1) THREADS
 //       CGAL::sdf_values without post-processing (the raw diameters, -1 where no ray gave a
-//       value), then, if POSTPROCESS, CGAL::sdf_values_postprocessing on them (exactly what
+//       value), computed on THREADS threads over contiguous ranges of facets (see
+//       raw_sdf_values: the same values as CGAL's one-thread call, bit for bit), then, if POSTPROCESS, CGAL::sdf_values_postprocessing on them (exactly what
 //       sdf_values(..., postprocess=true) computes: fill, bilateral filter, linear
 //       normalisation). Writes raw (nf float64), final (nf float64: raw again without
 //       post-processing), unfilled (nf uint8: 1 where the facet had no value and CGAL's
@@ -40,17 +41,21 @@
 #include <CGAL/mesh_segmentation.h>
 #include <CGAL/version.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <iostream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -188,12 +193,47 @@ double seconds_since(std::chrono::steady_clock::time_point began) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - began).count();
 }
 
-void run_sdf(Mesh& mesh, std::size_t rays, double cone, bool postprocess) {
+// CGAL::sdf_values(mesh, sdf, cone, rays, false) on `threads` threads. That call builds one
+// internal::SDF_calculation (its AABB tree, fast bounding-box mode, the segment length from
+// the tree's diagonal) and runs its const calculate_sdf_values over every face, each face's
+// value depending on that face and the tree alone; here the same object runs it over
+// `threads` contiguous ranges at once, each thread writing only its own faces' entries, then
+// takes the same min/max. CGAL 5.5's segmentation has no parallel mode of its own (no
+// Parallel_tag, no TBB path), which is why this is done here.
+std::pair<double, double> raw_sdf_values(const Mesh& mesh,
+                                         Mesh::Property_map<face_descriptor, double> sdf,
+                                         double cone, std::size_t rays, std::size_t threads) {
+  typedef boost::property_map<Mesh, boost::vertex_point_t>::const_type Points;
+  typedef CGAL::internal::SDF_calculation<Mesh, Points, Kernel, true> Calculation;
+  const Calculation calculation(mesh, get(CGAL::vertex_point, mesh), false, true, Kernel());
+  const std::size_t nf = num_faces(mesh);
+  threads = std::max<std::size_t>(1, std::min(threads, nf));
+  std::vector<std::thread> workers;
+  std::vector<std::exception_ptr> failures(threads);
+  for (std::size_t t = 0; t < threads; ++t) {
+    auto first = std::next(faces(mesh).begin(), static_cast<std::ptrdiff_t>(nf * t / threads));
+    auto last = std::next(faces(mesh).begin(), static_cast<std::ptrdiff_t>(nf * (t + 1) / threads));
+    workers.emplace_back([&calculation, &failures, sdf, first, last, cone, rays, t]() {
+      try {
+        calculation.calculate_sdf_values(first, last, cone, rays, sdf);
+      } catch (...) {
+        failures[t] = std::current_exception();
+      }
+    });
+  }
+  for (std::thread& worker : workers) worker.join();
+  for (const std::exception_ptr& failure : failures) {
+    if (failure) std::rethrow_exception(failure);
+  }
+  return CGAL::internal::Postprocess_sdf_values<Mesh>().min_max_value(mesh, sdf);
+}
+
+void run_sdf(Mesh& mesh, std::size_t rays, double cone, bool postprocess, std::size_t threads) {
   const std::size_t nf = num_faces(mesh);
   Mesh::Property_map<face_descriptor, double> sdf =
       mesh.add_property_map<face_descriptor, double>("f:sdf", 0.0).first;
   std::chrono::steady_clock::time_point began = std::chrono::steady_clock::now();
-  std::pair<double, double> range = CGAL::sdf_values(mesh, sdf, cone, rays, false);
+  std::pair<double, double> range = raw_sdf_values(mesh, sdf, cone, rays, threads);
   const double seconds_rays = seconds_since(began);
   std::vector<double> raw(nf);
   std::vector<std::uint8_t> has(nf), unfilled(nf, 0);
@@ -374,10 +414,11 @@ int main() {
       std::size_t rays;
       double cone;
       int postprocess;
-      in >> rays >> cone >> postprocess;
-      if (!in) throw Refused("sdf needs RAYS CONE_RADIANS POSTPROCESS");
+      std::size_t threads;
+      in >> rays >> cone >> postprocess >> threads;
+      if (!in) throw Refused("sdf needs RAYS CONE_RADIANS POSTPROCESS THREADS");
       Mesh mesh = build_mesh(V, F);
-      run_sdf(mesh, rays, cone, postprocess != 0);
+      run_sdf(mesh, rays, cone, postprocess != 0, threads);
     } else if (command == "segment" || command == "stages") {
       std::size_t clusters;
       double lambda;

@@ -13,6 +13,7 @@ import numpy as np
 from thickness.cgal.run import CGAL_MISSING, CGAL_TOOL, CGALError, run_cgal
 from thickness.check_input import check_count, check_input, check_range
 from thickness.estimators import MeshRefused
+from thickness.rays.ray_caster import thread_count
 
 #: Its name in legends and tables. CGAL casts one fixed pattern of rays, so it is
 #: deterministic: its instability is 0 by construction (the paper's delta_SDF, 2.5% on the
@@ -28,7 +29,10 @@ def cgal_sdf(V, F, *, rays=25, cone_angle=120.0, postprocess=True, return_info=F
     ``CGAL::sdf_values(mesh, sdf, cone_angle, rays, postprocess)`` on a ``Surface_mesh`` built
     from ``(V, F)`` (face ``i`` is row ``i`` of ``F``, checked), with CGAL's defaults: 25 rays
     in a cone of full opening 120 degrees (CGAL's ``2/3 pi``) around the inward normal of each
-    facet, the fast bounding-box mode, outliers dropped around the median. With
+    facet, the fast bounding-box mode, outliers dropped around the median. The rays run on
+    :func:`thickness.rays.ray_caster.thread_count` threads (``THICKNESS_THREADS``), each over a
+    contiguous range of facets of one CGAL ``SDF_calculation``: the values are those of
+    CGAL's one-thread call, bit for bit (``tests/test_thickness_cgal_sdf.py``). With
     ``postprocess`` (CGAL's default) CGAL fills facets without a value from their edge
     neighbours (one pass; those with none get the minimum), smooths bilaterally and normalises
     to [0, 1]; the radius is half the de-normalised value, ``(min + v (max - min)) / 2`` with
@@ -87,7 +91,8 @@ def cgal_sdf(V, F, *, rays=25, cone_angle=120.0, postprocess=True, return_info=F
     if postprocess not in (True, False):
         raise ValueError(f"postprocess must be True or False, got {postprocess!r}")
     nf = len(F)
-    out = run_cgal("sdf", V, F, (rays, float(np.radians(cone_angle)), int(bool(postprocess))))
+    out = run_cgal("sdf", V, F, (rays, float(np.radians(cone_angle)), int(bool(postprocess)),
+                                thread_count()))
     expected = 8 * nf * 2 + nf + 8 * 4
     if len(out) != expected:
         raise RuntimeError(f"the CGAL tool wrote {len(out)} bytes, expected {expected}: "

@@ -30,25 +30,16 @@ def meshlab_sdf(V, F, *, rays=64, cone_amplitude=90.0, seed=0, return_info=False
     vector, not with the normal, so ``cone_amplitude`` 30, 90 and 120 give the same bits, and
     the values move when the mesh is translated.
 
+    The mesh ``V, F``, ``seed`` (unused: the directions are fixed), ``return_info`` and the
+    result are every estimator's (:mod:`thickness.estimators`); the info's ``rays`` is
+    ``rays`` per facet, an upper bound (the filter reports no count), and it adds ``no_hit``.
+
     Parameters
     ----------
-    V : (nv, 3) float
-    F : (nf, 3) int
     rays : int
         Directions per facet, at least 1.
     cone_amplitude : float
         Degrees, in (0, 180]: passed to the filter as MeshLab's GUI does.
-    seed : int
-        Unused: the directions are fixed.
-    return_info : bool
-        Also return a dict of counts and timings.
-
-    Returns
-    -------
-    values : (nf,) float64
-    info : dict, only if ``return_info``
-        ``n`` and ``k`` (None), ``rays`` (``rays`` per facet, an upper bound: the filter
-        reports no count), ``seconds``, ``no_hit``.
     """
     import pymeshlab
 

@@ -25,21 +25,10 @@ def trimesh_ray(V, F, *, seed=0, return_info=False):
     trimesh's infinity, NaN here; a degenerate facet, whose normal trimesh leaves at zero, is
     NaN too.
 
-    Parameters
-    ----------
-    V : (nv, 3) float
-    F : (nf, 3) int
-    seed : int
-        Unused: one ray along the normal draws nothing.
-    return_info : bool
-        Also return a dict of counts and timings.
-
-    Returns
-    -------
-    values : (nf,) float64
-    info : dict, only if ``return_info``
-        ``n`` and ``k`` (None), ``rays`` (one per facet cast from), ``seconds``,
-        ``degenerate``, ``no_hit``.
+    It has no setting of its own. The mesh ``V, F``, ``seed`` (unused: one ray along the
+    normal draws nothing), ``return_info`` and the result are every estimator's
+    (:mod:`thickness.estimators`); the info's ``rays`` is one per facet cast from, and it adds
+    ``degenerate`` and ``no_hit``.
     """
     import trimesh
 

@@ -38,25 +38,17 @@ def local_thickness(V, F, *, resolution=64, seed=0, return_info=False):
     with the cube of ``resolution``: a grid needing more than the memory available is refused
     before any work, in one line.
 
+    The mesh ``V, F`` (closed: an open one is filled where its winding number exceeds 1/2),
+    ``seed`` (unused: nothing is drawn), ``return_info`` and the result are every
+    estimator's (:mod:`thickness.estimators`); the info's ``rays`` is 0, and it adds
+    ``voxels`` (the grid's), ``solid_voxels``, ``voxel_size``, ``seconds_voxels`` and
+    ``seconds_map``, ``unread`` (facets without a solid voxel within reach) and
+    ``degenerate``.
+
     Parameters
     ----------
-    V : (nv, 3) float
-    F : (nf, 3) int
-        A closed mesh (an open one is filled where its winding number exceeds 1/2).
     resolution : int
         Voxels along the longest side of the bounding box, at least 8.
-    seed : int
-        Unused: nothing is drawn.
-    return_info : bool
-        Also return a dict of counts and timings.
-
-    Returns
-    -------
-    values : (nf,) float64
-    info : dict, only if ``return_info``
-        ``n`` and ``k`` (None), ``rays`` (0), ``seconds``, ``voxels`` (the grid's),
-        ``solid_voxels``, ``voxel_size``, ``seconds_voxels`` and ``seconds_map``, ``unread``
-        (facets without a solid voxel within reach), ``degenerate``.
 
     Raises
     ------
