@@ -77,3 +77,16 @@ def test_a_mesh_file_is_timed_against_bare_embree_in_units(capsys, tmp_path):
     assert len(rows) == 1 and rows[0][2] == "t"  # --only t: no other estimator
     in_embree, units = float(rows[0][-2].rstrip("%")) / 100, float(rows[0][-1])
     assert units > 1 and units * in_embree == pytest.approx(1, rel=0.02)
+
+
+def test_a_program_started_from_a_large_process_reports_its_own_peak(tmp_path):
+    import subprocess
+    import sys
+
+    ballast = np.ones(400 * 2**20 // 8)  # 400 MB in this process, the parent
+    ballast[::512] = 2.0
+    child = "from thickness.bench.peak_memory import process_peak_bytes; print(process_peak_bytes())"
+    out = subprocess.run([sys.executable, "-c", child], capture_output=True, text=True,
+                         check=True).stdout
+    assert 1 * 2**20 < int(out) < 200 * 2**20  # the child's own, not the parent's 400 MB
+    del ballast

@@ -36,7 +36,10 @@ def _collection(folder):
 
 def _snakemake(tmp_path, *arguments):
     config = tmp_path / "c.yaml"
-    config.write_text(f"collections: {{mine: {tmp_path / 'data'}}}\n")
+    # two estimators and no ablation: skipped.csv waits for every estimate job of the DAG, and
+    # with all eight this test ran the whole smoke profile (116 jobs here against 519)
+    config.write_text(f"collections: {{mine: {tmp_path / 'data'}}}\nmethods: [sdf, t]\n"
+                      "ablation: {variants: [], distortions: {}}\n")
     return subprocess.run(
         [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"), "--directory",
          str(tmp_path / "run"), "--cores", "2", "--configfile", str(REPO / "config/smoke.yaml"),

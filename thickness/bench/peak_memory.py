@@ -2,6 +2,7 @@
 
 import gc
 import resource
+import sys
 from pathlib import Path
 
 _STATUS = Path("/proc/self/status")
@@ -42,5 +43,16 @@ def peak_memory(call):
 
 
 def process_peak_bytes():
-    """The process's peak resident set so far, in bytes (Linux reports KiB)."""
-    return resource.getrusage(resource.RUSAGE_SELF).ru_maxrss * 1024
+    """The process's peak resident set so far, in bytes.
+
+    The kernel's ``VmHWM``, the high-water mark of this program's own memory. Not
+    ``getrusage``'s ``ru_maxrss``: Linux carries that across ``exec`` from the process that
+    was replaced, which for a program started by ``subprocess`` (vfork) is the parent's peak,
+    so a 50 MB run started from a 1 GB test process reported 1.1 GB. Where ``/proc`` has no
+    such field (not Linux), ``ru_maxrss`` is used (KiB on Linux, bytes on macOS).
+    """
+    try:
+        return _status_kib("VmHWM") * 1024
+    except OSError:
+        peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+        return peak if sys.platform == "darwin" else peak * 1024

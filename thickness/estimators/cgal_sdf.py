@@ -13,7 +13,7 @@ import numpy as np
 from thickness.cgal.run import CGAL_MISSING, CGAL_TOOL, CGALError, run_cgal
 from thickness.check_input import check_count, check_input, check_range
 from thickness.estimators import MeshRefused
-from thickness.rays.ray_caster import thread_count
+from thickness.rays.thread_count import thread_count
 
 #: Its name in legends and tables. CGAL casts one fixed pattern of rays, so it is
 #: deterministic: its instability is 0 by construction (the paper's delta_SDF, 2.5% on the
@@ -30,7 +30,7 @@ def cgal_sdf(V, F, *, rays=25, cone_angle=120.0, postprocess=True, return_info=F
     from ``(V, F)`` (face ``i`` is row ``i`` of ``F``, checked), with CGAL's defaults: 25 rays
     in a cone of full opening 120 degrees (CGAL's ``2/3 pi``) around the inward normal of each
     facet, the fast bounding-box mode, outliers dropped around the median. The rays run on
-    :func:`thickness.rays.ray_caster.thread_count` threads (``THICKNESS_THREADS``), each over a
+    :func:`thickness.rays.thread_count.thread_count` threads (``THICKNESS_THREADS``), each over a
     contiguous range of facets of one CGAL ``SDF_calculation``: the values are those of
     CGAL's one-thread call, bit for bit (``tests/test_thickness_cgal_sdf.py``). With
     ``postprocess`` (CGAL's default) CGAL fills facets without a value from their edge

@@ -4,11 +4,10 @@ The rays run in the compiled core (``thickness/core``, Rust), on its own threads
 GIL released; it loads the Embree 4 library of embreex's wheel (``embree_library``).
 """
 
-import os
-
 import numpy as np
 
 from thickness.rays.embree_library import embree_library
+from thickness.rays.thread_count import thread_count
 from thickness.rays.tolerances import (
     FLOAT32_ERROR,
     GRAZING_COSINE,
@@ -20,11 +19,6 @@ from thickness.rays.tolerances import (
 #: Embree's "no limit" ray length, in the caster's unit-diagonal coordinates: a sentinel, not a
 #: tolerance, the same as the core's ``UNLIMITED`` (``thickness/core/src/caster.rs``).
 UNLIMITED = 1e30
-
-
-def thread_count():
-    """Worker threads: the ``THICKNESS_THREADS`` environment variable, else every core."""
-    return max(1, int(os.environ.get("THICKNESS_THREADS", os.cpu_count() or 1)))
 
 
 def _compiled_core():
@@ -50,7 +44,7 @@ class RayCaster:
     V : (nv, 3) float
     F : (nf, 3) int
     threads : int, optional
-        Worker threads of the core. Default: :func:`thread_count`.
+        Worker threads of the core. Default: :func:`thickness.rays.thread_count.thread_count`.
     coherent : bool
         Cast the cone stages' rays and run the searches in Morton order of their origins
         (the default; same values, faster on meshes whose facet order is not spatially

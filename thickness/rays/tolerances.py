@@ -48,3 +48,14 @@ SPHERE_TOUCH = 1e-5
 
 #: Rounds of shrinking at most (trimesh's ``max_iter``).
 SPHERE_MAX_ROUNDS = 100
+
+#: t's vertex normals (``thickness.estimators.t.point_normals``): an interpolated normal
+#: whose component along its facet's normal is at most this (the vertex normals nearly
+#: cancel, or lean past the facet's plane) has no usable direction: the facet normal is taken
+#: instead. Vertex normals are unit, so the test is scale-free.
+FALLBACK_COMPONENT = 1e-6
+
+#: Where all three vertex normals of a facet equal its own normal to this (a flat region, a
+#: facet on its own as in a soup), the facet normal is used as it is, so that such facets
+#: give exactly the "facet" results rather than differ from them by rounding.
+FLAT_TOLERANCE = 1e-12

@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from thickness.rays.ray_caster import thread_count
+from thickness.rays.thread_count import thread_count
 
 
 def facet_neighbours(F, nv, keep=None):

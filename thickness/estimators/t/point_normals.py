@@ -3,19 +3,11 @@
 import numpy as np
 
 from thickness.rays.row_norms import row_norms
+from thickness.rays.tolerances import FALLBACK_COMPONENT, FLAT_TOLERANCE
 
 #: How the facet normals around a vertex are weighted into its normal: libigl's weightings.
 WEIGHTINGS = ("angle", "area")
 
-#: An interpolated normal whose component along its facet's normal is at most this (the
-#: vertex normals nearly cancel, or lean past the facet's plane) has no usable direction:
-#: the facet normal is taken instead. Vertex normals are unit, so the test is scale-free.
-FALLBACK_COMPONENT = 1e-6
-
-#: Where all three vertex normals of a facet equal its own normal to this (a flat region, a
-#: facet on its own as in a soup), the facet normal is used as it is, so that such facets
-#: give exactly the "facet" results rather than differ from them by rounding.
-FLAT_TOLERANCE = 1e-12
 
 
 def point_normals(V, F, facet_normals, facets, barycentric, weighting="angle"):
