@@ -44,26 +44,38 @@ def _verdict(damaged, tables):
 
 
 def whole_run_kills(workflow, reference, kills, rng, wall):
-    """SIGKILL the whole run ``kills`` times at seeded moments, the plain command after each."""
-    applied, finished_first = 0, False
+    """SIGKILL the whole run ``kills`` times at seeded moments, the plain command after each.
+
+    A run that ends before its kill (``wall`` guessed long for this machine) is emptied and
+    started again with the moments drawn twice as early, so that every trial kills a run at
+    work; kills that never landed (after ``4 * kills`` starts) are trials not survived.
+    """
+    applied, restarts = 0, 0
     before = workflow.console_size()
-    for _ in range(kills):
+    for _ in range(4 * kills):
+        if applied == kills:
+            break
         process = workflow.start()
         delay = rng.uniform(0.05, 1.0) * wall / (kills + 1)
         try:
             process.wait(timeout=delay)
-            finished_first = True  # done before the kill came: no more work to interrupt
-            break
         except subprocess.TimeoutExpired:
             kill_group(process)
             applied += 1
+            continue
+        # done before the kill came: nothing was interrupted, so from nothing again, sooner
+        shutil.rmtree(workflow.workdir / "results", ignore_errors=True)
+        restarts += 1
+        wall /= 2
     status, _ = workflow.run()
     released = workflow.console_since(before).count("removed the lock left by run")
     damaged, tables = _lost(workflow, reference)
     ok = status == 0 and not damaged and not tables
-    note = (f"{released} stale lock(s) removed by the resume; exit {status}"
-            + ("; the run finished before a later kill" if finished_first else ""))
-    return Row("whole run SIGKILL (process group)", applied, applied if ok else 0,
+    note = (f"{released} stale lock(s) removed by the resumes; exit {status}"
+            + (f"; {restarts} run(s) ended before their kill and started over, sooner"
+               if restarts else "")
+            + (f"; only {applied} of {kills} kills landed" if applied < kills else ""))
+    return Row("whole run SIGKILL (process group)", kills, applied if ok else 0,
                _verdict(damaged, tables), note)
 
 
