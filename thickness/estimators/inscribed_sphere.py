@@ -68,7 +68,6 @@ def inscribed_sphere(V, F, *, surface="mesh", seed=0, return_info=False):
         ``degenerate``, ``unbounded``.
     """
     import igl
-    from scipy.spatial import cKDTree
 
     began = time.perf_counter()
     V, F = check_input(V, F)
@@ -90,7 +89,9 @@ def inscribed_sphere(V, F, *, surface="mesh", seed=0, return_info=False):
         def nearest(C):
             squared, _, Q = tree.squared_distance(V, F64, C)
             return np.sqrt(squared), Q
-    else:
+    else:  # scipy.spatial only here: its import is 70 ms of every job of the default surface
+        from scipy.spatial import cKDTree
+
         cloud = cKDTree(V)
 
         def nearest(C):
