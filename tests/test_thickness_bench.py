@@ -67,7 +67,6 @@ def test_a_mesh_file_that_is_not_there_is_refused_in_one_line(capsys, tmp_path):
 
 
 def test_a_mesh_file_is_timed_against_bare_embree_in_units(capsys, tmp_path):
-    import analytic
     from meshes.write_ply import write_ply
 
     write_ply(tmp_path / "sphere.ply", *analytic.sphere(1.0, 12, 10))

@@ -23,8 +23,8 @@ cast in facet order (``coherent=False``) beside the default Morton order; ``--sp
 the armadillo with every facet split into ``N²``, for sizes between the powers of four.
 
 With ``--mesh FILE ...`` it measures those files instead of the test meshes, and ``--only
-METHOD ...`` times only those registered estimators. ``units`` is ``core s / bare s``: the estimator's time in
-multiples of bare Embree's for the same rays.
+METHOD ...`` times only those registered estimators. ``units`` is ``core s / bare s``: the
+estimator's time in multiples of bare Embree's for the same rays.
 
 With ``--compare REV [--against REV2]`` it times two revisions in one run instead
 (:mod:`thickness.bench.compare`): REV (side A) against REV2 (side B, by default the checkout
@@ -46,8 +46,6 @@ import analytic
 from meshes.load_mesh import load_mesh
 from thickness import _core, estimators
 from thickness.bench import compare, scan
-from thickness.estimators.sdf.shape_diameter import sdf
-from thickness.estimators.t.robust import robust
 from thickness.rays.ray_caster import RayCaster
 
 SHARED_MESHES = Path(__file__).resolve().parents[3] / "shared" / "meshes"
@@ -115,6 +113,7 @@ def main(argv=None):
         parser.error(f"no mesh file {', '.join(missing)}: give paths to existing mesh files")
     meshes = ({path.stem: load_mesh(path) for path in args.mesh} if args.mesh
               else bench_meshes())
+    chosen = args.only or estimators.names()
     header = (f"{'mesh':24} {'facets':>7} {'method':16} {'n':>7} {'k':>5} {'rays':>10} "
               f"{'core s':>7} {'bare s':>7} {'in embree':>9} {'units':>6}")
     for threads in args.threads:
@@ -122,8 +121,8 @@ def main(argv=None):
         print(f"\nthreads: {threads}")
         print(header, flush=True)
         for name, (V, F) in meshes.items():
-            for method in [m for m in ("t", "sdf") if m in (args.only or ("t", "sdf"))]:
-                estimator = robust if method == "t" else sdf
+            for method in [m for m in ("t", "sdf") if m in chosen]:  # their rays replay
+                estimator = scan.ESTIMATORS[method]
                 _, info = estimator(V, F, seed=args.seed, return_info=True)
                 rays, bare = bare_seconds(V, F, estimator, threads, seed=args.seed)
                 print(
@@ -132,8 +131,8 @@ def main(argv=None):
                     f"{bare / info['seconds']:>9.0%} {info['seconds'] / bare:>6.2f}",
                     flush=True,
                 )
-            for method in args.only or estimators.names():
-                if method in ("t", "sdf") or estimators.unavailable(method):
+            for method in chosen:
+                if method in scan.ESTIMATORS or estimators.unavailable(method):
                     continue
                 _, info = estimators.estimator(method).estimate(V, F, seed=args.seed,
                                                                 return_info=True)

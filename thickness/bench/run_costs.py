@@ -60,11 +60,10 @@ def _estimate_jobs(workdir):
         info = json.loads(info_file.read_text())
         lines = bench.read_text().splitlines()
         wall = float(lines[1].split("\t")[0])
-        seconds = info.get("seconds", [])
-        own = sum(seconds[:1] if info.get("deterministic") else seconds)
-        rays = sum(info.get("rays", []))
-        if info.get("deterministic"):
-            rays = (info.get("rays") or [0])[0]
+        # a deterministic estimator ran once: its info repeats that run's seconds and rays
+        once = slice(1) if info.get("deterministic") else slice(None)
+        own = sum(info.get("seconds", [])[once])
+        rays = sum(info.get("rays", [])[once])
         occlusion = sum(info.get("occlusion_rays", []))
         rows.append({"name": info.get("name", relative.name), "method": info.get("method"),
                      "wall": wall, "own": own, "rays": rays, "occlusion": occlusion})

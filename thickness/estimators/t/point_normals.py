@@ -9,7 +9,6 @@ from thickness.rays.tolerances import FALLBACK_COMPONENT, FLAT_TOLERANCE
 WEIGHTINGS = ("angle", "area")
 
 
-
 def point_normals(V, F, facet_normals, facets, barycentric, weighting="angle"):
     """Unit inward normals at surface points, interpolated from the vertex normals.
 
