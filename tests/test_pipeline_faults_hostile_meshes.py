@@ -93,7 +93,9 @@ def test_the_messages_say_what_to_do():
             estimators.estimator("t").estimate(V, F, seed=0)
 
 
-def test_a_hostile_folder_in_the_workflow_skips_each_bad_file_in_one_line(tmp_path):
+def test_a_hostile_folder_in_the_workflow_skips_each_bad_file_in_one_line(tmp_path,
+                                                                          warm_workflow_caches):
+    warm_workflow_caches(tmp_path / "run")
     cases = write_hostile_meshes(tmp_path / "data")
     (tmp_path / "data" / "directory.obj").rmdir()  # a collection lists files
     config = tmp_path / "c.yaml"

@@ -63,10 +63,13 @@ def test_the_core_gives_the_numpy_paths_arrays(name, numpy_path, request):
         np.testing.assert_allclose(got[key], expected[key], rtol=1e-12, atol=0)
 
 
+@pytest.mark.parametrize("rays", [5, 16, 23])
 @pytest.mark.parametrize("name", ["torus", "noisy_torus"])
-def test_cone_rays_built_in_the_core_are_numpys_to_the_bit(name):
+def test_cone_rays_built_in_the_core_are_numpys_to_the_bit(name, rays):
     # the core builds each cone ray from the draws; one ulp off in a direction moves the
-    # plane distance of its hit, so equal minima mean equal directions
+    # plane distance of its hit, so equal minima mean equal directions. It casts them 16 to a
+    # packet across cones (5 rays: a packet holds parts of four cones; 23: a cone spans two),
+    # and every ray must give its single ray's first hit, which first_hit_local casts.
     from thickness.rays.cone_directions import cone_draws, directions_from_draws
     from thickness.rays.facet_frames import facet_frames, tangent_frames
 
@@ -77,13 +80,13 @@ def test_cone_rays_built_in_the_core_are_numpys_to_the_bit(name):
         origins = caster.local(centroids)
         frames = tangent_frames(inward)
         facets = np.arange(len(F))
-        lam, theta = cone_draws(len(F), 5, 25.0, rng)
+        lam, theta = cone_draws(len(F), rays, 25.0, rng)
         got = caster.cone_minimum_local(origins, inward, frames, lam, theta, facets)
         directions = directions_from_draws(inward, frames, lam, theta)
         lengths, _ = caster.first_hit_local(
-            np.repeat(origins, 5, axis=0), directions.reshape(-1, 3), np.repeat(facets, 5)
+            np.repeat(origins, rays, axis=0), directions.reshape(-1, 3), np.repeat(facets, rays)
         )
-    expected = lengths.reshape(-1, 5).min(axis=1)
+    expected = lengths.reshape(-1, rays).min(axis=1)
     assert np.isfinite(expected).mean() > 0.99
     np.testing.assert_array_equal(got, expected)
 

@@ -36,10 +36,11 @@ def _collection(folder):
 
 def _snakemake(tmp_path, *arguments):
     config = tmp_path / "c.yaml"
-    # two estimators and no ablation: skipped.csv waits for every estimate job of the DAG, and
-    # with all eight this test ran the whole smoke profile (116 jobs here against 519)
+    # two estimators, no ablation and one distorted mesh: skipped.csv waits for every estimate
+    # job of the DAG, and with all eight this test ran the whole smoke profile (80 jobs here
+    # against 519)
     config.write_text(f"collections: {{mine: {tmp_path / 'data'}}}\nmethods: [sdf, t]\n"
-                      "ablation: {variants: [], distortions: {}}\n")
+                      "ablation: {variants: [], distortions: {}}\nbenchmark_meshes: [sphere]\n")
     return subprocess.run(
         [sys.executable, "-m", "snakemake", "-s", str(REPO / "Snakefile"), "--directory",
          str(tmp_path / "run"), "--cores", "2", "--configfile", str(REPO / "config/smoke.yaml"),
@@ -47,7 +48,8 @@ def _snakemake(tmp_path, *arguments):
         capture_output=True, text=True, check=False)
 
 
-def test_a_collection_runs_its_good_meshes_and_lists_the_others(tmp_path):
+def test_a_collection_runs_its_good_meshes_and_lists_the_others(tmp_path, warm_workflow_caches):
+    warm_workflow_caches(tmp_path / "run")
     _collection(tmp_path / "data")
     stl = "mine-cad-ring_part.stl-" + hashlib.sha1(b"cad/ring part.stl").hexdigest()[:8]
     good = ["mine-ball.obj", stl]

@@ -9,7 +9,18 @@ import pytest
 REPO = Path(__file__).resolve().parents[1]
 
 
-def dry_run(tmp_path, text, *extra):
+@pytest.fixture
+def dry_run(tmp_path, warm_workflow_caches):
+    """``dry_run(text, *extra)``: ``snakemake -n`` in ``tmp_path`` with ``text`` as its config."""
+    warm_workflow_caches(tmp_path)
+
+    def run(text, *extra):
+        return _dry_run(tmp_path, text, *extra)
+
+    return run
+
+
+def _dry_run(tmp_path, text, *extra):
     config = tmp_path / "config.yaml"
     config.write_text(text)
     return subprocess.run(
@@ -40,16 +51,16 @@ def dry_run(tmp_path, text, *extra):
      "analytic.sphere.params"),
     ("figures: {closeup_mesh: nowhere}\n", "figures.closeup_mesh"),
 ])
-def test_a_wrong_key_or_value_stops_the_run_naming_it(tmp_path, text, named):
-    done = dry_run(tmp_path, text)
+def test_a_wrong_key_or_value_stops_the_run_naming_it(dry_run, text, named):
+    done = dry_run(text)
     assert done.returncode != 0
     assert named in done.stderr, done.stderr[-2000:]
     assert "config error" in done.stderr
     assert "Job stats" not in done.stdout + done.stderr  # stopped before building any job
 
 
-def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
-    done = dry_run(tmp_path, "{}\n", "--quiet", "rules")
+def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(dry_run):
+    done = dry_run("{}\n", "--quiet", "rules")
     assert done.returncode == 0, done.stderr[-2000:]
     out = done.stdout + done.stderr
     counts = {line.split()[0]: int(line.split()[1]) for line in out.splitlines()
@@ -89,9 +100,9 @@ def test_the_default_config_is_valid_and_builds_the_paper_scale_dag(tmp_path):
     # no longer grid cells
     ("{resolution: {n_lon: 30, n_lat: 30}}", 3 + 3 + 81, True),
 ])
-def test_the_whole_grid_is_computed_when_mirroring_is_off_or_inexact(tmp_path, grid, meshes,
+def test_the_whole_grid_is_computed_when_mirroring_is_off_or_inexact(dry_run, grid, meshes,
                                                                       note):
-    done = dry_run(tmp_path, f"ellipsoid_grid: {grid}\nablation: {{variants: []}}\n", "--quiet",
+    done = dry_run(f"ellipsoid_grid: {grid}\nablation: {{variants: []}}\n", "--quiet",
                    "rules")
     assert done.returncode == 0, done.stderr[-2000:]
     assert ("not mirroring the ellipsoid grid" in done.stderr) == note
@@ -100,6 +111,6 @@ def test_the_whole_grid_is_computed_when_mirroring_is_off_or_inexact(tmp_path, g
     assert counts["estimate_reference"] == 8 * meshes  # the 8 estimators of config.yaml
 
 
-def test_a_run_of_t_alone_still_runs_the_ablations_delta_sdf(tmp_path):
-    done = dry_run(tmp_path, "methods: [t]\n", "--quiet", "rules")
+def test_a_run_of_t_alone_still_runs_the_ablations_delta_sdf(dry_run):
+    done = dry_run("methods: [t]\n", "--quiet", "rules")
     assert done.returncode == 0, done.stderr[-2000:]

@@ -62,7 +62,8 @@ def _snakemake(tmp_path, config_text, *targets):
         capture_output=True, text=True, check=False)
 
 
-def test_a_remote_mesh_is_downloaded_once_checked_and_cached(tmp_path, server):
+def test_a_remote_mesh_is_downloaded_once_checked_and_cached(tmp_path, server, warm_workflow_caches):
+    warm_workflow_caches(tmp_path / "run")
     V, F = make_shape("sphere", radius=1.0, n_lon=10, n_lat=8)
     trimesh.Trimesh(V, F, process=False).export(server.www / "ball.obj")
     trimesh.Trimesh(2 * V, F, process=False).export(server.www / "other.obj")
@@ -92,7 +93,8 @@ def test_a_remote_mesh_is_downloaded_once_checked_and_cached(tmp_path, server):
     assert "download_mesh" not in done.stderr
 
 
-def test_a_local_copy_is_used_when_present_and_checked_the_same_way(tmp_path):
+def test_a_local_copy_is_used_when_present_and_checked_the_same_way(tmp_path, warm_workflow_caches):
+    warm_workflow_caches(tmp_path / "run")
     V, F = make_shape("sphere", radius=1.0, n_lon=10, n_lat=8)
     trimesh.Trimesh(V, F, process=False).export(tmp_path / "ball.obj")
     good = _sha256(tmp_path / "ball.obj")

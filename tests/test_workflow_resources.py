@@ -12,7 +12,8 @@ SMOKE_FIGURE_FACETS = json.loads((REPO / "tests/regression/test_accuracy_regress
                                   "figure_fingerprints.json").read_text())["figures"]["smoke"]["facets"]
 
 
-def test_jobs_ask_for_memory_and_time_by_the_meshs_facets(tmp_path):
+def test_jobs_ask_for_memory_and_time_by_the_meshs_facets(tmp_path, warm_workflow_caches):
+    warm_workflow_caches(tmp_path)
     config = tmp_path / "c.yaml"
     config.write_text("resources: {mem_mb: 500, mem_mb_per_kfacet: 100, runtime: 10, "
                       "estimate_runtime_per_kfacet: 2}\nestimate_threads: 2\n")

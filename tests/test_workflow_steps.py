@@ -56,7 +56,8 @@ def test_a_grid_ellipsoid_equal_to_a_named_one_is_made_once():
     assert catalog["cigar"]["grid"] == (0.2, 0.2)
 
 
-def test_an_unreadable_mesh_fails_its_own_job_with_one_line(tmp_path):
+def test_an_unreadable_mesh_fails_its_own_job_with_one_line(tmp_path, warm_workflow_caches):
+    warm_workflow_caches(tmp_path)
     (tmp_path / "broken.obj").write_text("this is not a mesh\n")
     config = tmp_path / "c.yaml"
     config.write_text(f"meshes: {{broken: {tmp_path / 'broken.obj'}}}\n")

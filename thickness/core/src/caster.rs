@@ -213,26 +213,28 @@ impl Caster {
         -dot64(&self.facets.hit[facet as usize].inward, direction) > 0.0
     }
 
-    /// [`Caster::first_hit`] of up to 16 rays from one origin, unlimited, cast as one packet:
-    /// `hits[i]` receives ray `i`'s `(length, facet)`. A ray whose first hit is its own facet
-    /// (`ignore`) is settled by [`Caster::first_hit`] alone.
+    /// [`Caster::first_hit`] of up to 16 unlimited rays cast as one packet: ray `lane` leaves
+    /// `origin(lane)` along `directions[lane]`, skipping the facet `ignore(lane)`, and
+    /// `hits[lane]` receives its `(length, facet)`. A ray whose first hit is its own facet is
+    /// settled by [`Caster::first_hit`] alone, so every ray's answer is the single ray's.
     pub fn first_hits16(
         &self,
-        origin: &[f64; 3],
         directions: &[[f64; 3]],
-        ignore: i64,
+        origin: impl Fn(usize) -> [f64; 3],
+        ignore: impl Fn(usize) -> i64,
         hits: &mut [(f64, i64)],
     ) {
         debug_assert!(directions.len() <= 16 && hits.len() == directions.len());
         let eps = self.tolerances.ray_epsilon;
         let limit = UNLIMITED - eps;
         let mut starts = [[0.0; 3]; 16];
-        let (valid, mut packet) = RayHit16::new(directions.iter().zip(&mut starts).map(
-            |(direction, start)| {
-                *start = along(origin, direction, eps);
-                embree_ray(start, direction, limit)
-            },
-        ));
+        let (valid, mut packet) =
+            RayHit16::new(directions.iter().zip(&mut starts).enumerate().map(
+                |(lane, (direction, start))| {
+                    *start = along(&origin(lane), direction, eps);
+                    embree_ray(start, direction, limit)
+                },
+            ));
         count_rays(directions.len() as u64, 0);
         self.scene.intersect16(&valid, &mut packet);
         for &facet in &packet.hit.prim_id[..directions.len()] {
@@ -246,12 +248,13 @@ impl Caster {
                 packet.hit.prim_id[lane],
                 packet.ray.tfar[lane],
             );
+            let own = ignore(lane);
             hits[lane] = if facet < 0 {
                 (f64::INFINITY, -1)
-            } else if facet != ignore {
+            } else if facet != own {
                 (eps + hit_at, facet)
             } else {
-                self.first_hit(origin, direction, ignore, UNLIMITED)
+                self.first_hit(&origin(lane), direction, own, UNLIMITED)
             };
         }
     }

@@ -82,14 +82,32 @@ where
     T: Send + Copy + Default,
     F: Fn(usize, &mut S) -> T + Sync + Send,
 {
+    map_items_in_order(order, per_item, init, |indices, values, scratch| {
+        for (value, &i) in values.iter_mut().zip(indices) {
+            *value = f(i as usize, scratch);
+        }
+    })
+}
+
+/// [`map_in_order`] with the work item whole: `f(indices, values, scratch)` fills
+/// `values[j]` with the result of `indices[j]`, for a stage that casts across its items'
+/// indices (packets of several cones).
+pub fn map_items_in_order<T, S, F>(
+    order: &[u32],
+    per_item: usize,
+    init: impl Fn() -> S + Sync + Send,
+    f: F,
+) -> Vec<T>
+where
+    T: Send + Copy + Default,
+    F: Fn(&[u32], &mut [T], &mut S) + Sync + Send,
+{
     let mut ordered = vec![T::default(); order.len()];
     ordered
         .par_chunks_mut(per_item.max(1))
         .zip(order.par_chunks(per_item.max(1)))
         .for_each_init(&init, |scratch, (values, indices)| {
-            for (value, &i) in values.iter_mut().zip(indices) {
-                *value = f(i as usize, scratch);
-            }
+            f(indices, values, scratch)
         });
     let mut result = vec![T::default(); order.len()];
     for (value, &i) in ordered.into_iter().zip(order) {

@@ -3,9 +3,9 @@
 //! points), δ_SDF's rays and robust means, segment visibility and Algorithm 3. Each result
 //! is that of its ray or query alone, so neither the threads nor the order change a bit.
 
-use crate::caster::{Caster, UNLIMITED};
+use crate::caster::Caster;
 use crate::morton;
-use crate::parallel::{cone_direction, map_in_order, RAYS_PER_ITEM};
+use crate::parallel::{cone_direction, map_in_order, map_items_in_order, RAYS_PER_ITEM};
 use crate::point_tree::PointTree;
 use crate::robust_distance::{robust_distance_one, Query, Scratch};
 use crate::sdf::{self, MeanScratch, Outliers};
@@ -81,6 +81,10 @@ pub fn first_hits(caster: &Caster, rays: &Rays) -> (Vec<f64>, Vec<i64>) {
 
 /// The shortest first hit (local length) of the cone of each origin `rows[i]`, unlimited,
 /// skipping the origin's facet `ignore[rows[i]]`: cone `i` of `cones` holds its draws.
+///
+/// The rays of consecutive cones (neighbours in Morton order, so close in origin and
+/// direction) go to Embree 16 at a time, a packet spanning cones where a cone has fewer
+/// rays; each ray's answer is its single ray's ([`Caster::first_hits16`]).
 pub fn cone_minima(
     caster: &Caster,
     origins: &[[f64; 3]],
@@ -93,20 +97,37 @@ pub fn cone_minima(
     let starts: Vec<[f64; 3]> = rows.iter().map(|&r| origins[r as usize]).collect();
     let order = morton::cast_order(&starts, caster.coherent);
     drop(starts);
-    map_in_order(
+    let init = || (Vec::new(), Vec::new(), Vec::new());
+    map_items_in_order(
         &order,
         per_item,
-        || (),
-        |i, _| {
-            let sample = rows[i] as usize;
-            (i * rays..(i + 1) * rays)
-                .map(|ray| {
-                    let d = cones.direction(sample, ray);
-                    caster
-                        .first_hit(&origins[sample], &d, ignore[sample], UNLIMITED)
-                        .0
-                })
-                .fold(f64::INFINITY, f64::min)
+        init,
+        |indices, minima, (directions, samples, hits)| {
+            directions.clear();
+            samples.clear();
+            for &i in indices {
+                let i = i as usize;
+                let sample = rows[i] as usize;
+                directions
+                    .extend((i * rays..(i + 1) * rays).map(|ray| cones.direction(sample, ray)));
+                samples.extend(std::iter::repeat_n(sample, rays));
+            }
+            hits.resize(directions.len(), (0.0, 0i64));
+            for ((packet, lanes), out) in directions
+                .chunks(16)
+                .zip(samples.chunks(16))
+                .zip(hits.chunks_mut(16))
+            {
+                caster.first_hits16(
+                    packet,
+                    |lane| origins[lanes[lane]],
+                    |lane| ignore[lanes[lane]],
+                    out,
+                );
+            }
+            for (minimum, cone) in minima.iter_mut().zip(hits.chunks(rays)) {
+                *minimum = cone.iter().map(|hit| hit.0).fold(f64::INFINITY, f64::min);
+            }
         },
     )
 }
@@ -141,7 +162,7 @@ pub fn sdf_cone_means(
             // the rays of one origin go to Embree 16 at a time: they start together
             hits.resize(directions.len(), (0.0, 0i64));
             for (packet, out) in directions.chunks(16).zip(hits.chunks_mut(16)) {
-                caster.first_hits16(&origins[i], packet, facets[i], out);
+                caster.first_hits16(packet, |_| origins[i], |_| facets[i], out);
             }
             lengths.clear();
             lengths.extend(directions.iter().zip(hits.iter()).map(
