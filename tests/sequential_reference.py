@@ -146,3 +146,39 @@ def segments_clear_by_recasting(caster, origins, offsets, ignore):
     )
     clear[suspects] = facet < 0
     return clear
+
+
+def inscribed_sphere_by_libigl(V, F):
+    """The inscribed sphere's shrinking rounds with libigl's AABB tree as the nearest-point
+    query (what ``thickness.inscribed_sphere`` used before Embree's point query), one
+    sphere at a time: the radius per facet, NaN where the inward ray escapes."""
+    import igl
+
+    from thickness.rays.facet_frames import facet_frames
+    from thickness.rays.ray_caster import RayCaster
+    from thickness.rays.tolerances import SPHERE_CONVERGENCE, SPHERE_MAX_ROUNDS, SPHERE_TOUCH
+
+    F64 = np.asarray(F, dtype=np.int64)
+    tree = igl.AABB()
+    tree.init(V, F64)
+    with RayCaster(V, F) as caster:
+        b = caster.diagonal
+        centroids, inward, _, degenerate = facet_frames(V, F, b)
+        facets = np.flatnonzero(~degenerate)
+        length, _ = caster.first_hit(centroids[facets], inward[facets], facets)
+    values = np.full(len(F), np.nan)
+    for f, first in zip(facets, length):
+        p, n, radius = centroids[f], inward[f], 0.5 * first
+        for _ in range(SPHERE_MAX_ROUNDS if np.isfinite(radius) else 0):
+            squared, _, q = tree.squared_distance(V, F64, (p + n * radius)[None])
+            if abs(np.sqrt(squared[0]) - radius) < SPHERE_TOUCH * b:
+                break
+            towards = q - p  # one row, summed as the batched rows are
+            with np.errstate(divide="ignore", invalid="ignore"):
+                shrunk = (np.einsum("ij,ij->i", towards, towards)
+                          / (2.0 * np.einsum("ij,ij->i", towards, n[None])))[0]
+            moved, radius = radius - shrunk, shrunk
+            if moved < SPHERE_CONVERGENCE * b:
+                break
+        values[f] = radius if np.isfinite(radius) and radius > 0 else np.nan
+    return values

@@ -74,8 +74,28 @@ def test_a_mesh_file_is_timed_against_bare_embree_in_units(capsys, tmp_path):
     rows = [line.split() for line in capsys.readouterr().out.splitlines()
             if line.startswith("sphere")]
     assert len(rows) == 1 and rows[0][2] == "t"  # --only t: no other estimator
-    in_embree, units = float(rows[0][-2].rstrip("%")) / 100, float(rows[0][-1])
+    in_embree, units = float(rows[0][-3].rstrip("%")) / 100, float(rows[0][-2])
     assert units > 1 and units * in_embree == pytest.approx(1, rel=0.02)
+    assert float(rows[0][-1]) > 0  # and in units of bare embreex's random first hits
+
+
+def test_bare_embreex_casts_as_many_rays_as_asked_from_a_small_mesh(monkeypatch):
+    import embreex.rtcore_scene
+
+    cast = []
+
+    class CountingScene(embreex.rtcore_scene.EmbreeScene):
+        def run(self, origins, directions):
+            cast.append(len(origins))
+            return super().run(origins, directions)
+
+    monkeypatch.setattr(embreex.rtcore_scene, "EmbreeScene", CountingScene)
+    V, F = analytic.sphere(1.0, 12, 10)
+    assert scan.bare_embreex_rate(V, F, threads=2, count=5 * len(F)) > 0
+    assert sum(cast) == 5 * len(F)  # drawn with replacement: more rays than facets
+    cast.clear()
+    scan.bare_embreex_rate(V, F, threads=1)
+    assert cast == [len(F)]  # one per facet, at most
 
 
 def test_a_program_started_from_a_large_process_reports_its_own_peak(tmp_path):

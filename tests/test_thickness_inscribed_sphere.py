@@ -5,6 +5,8 @@ import pytest
 import trimesh
 
 import analytic
+from meshes.load_mesh import load_mesh
+from sequential_reference import inscribed_sphere_by_libigl
 from thickness import inscribed_sphere
 from thickness.rays.facet_frames import facet_frames
 from thickness.rays.tolerances import SPHERE_TOUCH
@@ -32,6 +34,28 @@ def test_it_is_trimeshs_max_sphere(mesh):
     _, expected = trimesh.proximity.max_tangent_sphere(
         trimesh.Trimesh(V, F, process=False), centroids, inwards=False, normals=inward)
     np.testing.assert_allclose(inscribed_sphere(V, F), expected, atol=1e-5)
+
+
+@pytest.mark.parametrize("mesh", ["sphere", "noisy torus", "angle_block.stl"])
+def test_it_is_the_sequential_loop_with_libigls_nearest_points(mesh, request):
+    # Embree's point query gives libigl's distances bit for bit, and its points too but where
+    # two facets are equally near along their shared edge (a flat CAD part has many): there
+    # the two libraries may take either facet's point, a few 1e-17 of b apart
+    if mesh == "angle_block.stl":
+        V, F = load_mesh(request.getfixturevalue("shared_meshes") / mesh)
+    elif mesh == "noisy torus":
+        V, F = analytic.torus(2.0, 0.5, 24, 16)
+        V = V + np.random.default_rng(2).normal(scale=0.005, size=V.shape)
+    else:
+        V, F = analytic.sphere(1.0, 20, 16)
+    got, expected = inscribed_sphere(V, F), inscribed_sphere_by_libigl(V, F)
+    np.testing.assert_array_equal(np.isnan(got), np.isnan(expected))
+    equal = (got == expected) | np.isnan(got)
+    if mesh == "angle_block.stl":
+        assert equal.mean() > 0.98
+        np.testing.assert_allclose(got, expected, rtol=1e-12)
+    else:
+        assert equal.all()
 
 
 def test_on_a_tessellated_sphere_the_facets_planes_hold_the_ball_at_two_thirds():

@@ -112,3 +112,48 @@ def test_sdf_rays_need_the_inward_normals_at_construction():
                                np.zeros((1, 2)), np.zeros((1, 2)), np.array([0]), "deviation")
     with pytest.raises(ValueError, match="one row per triangle"):
         RayCaster(V, F, inward=np.zeros((3, 3)))
+
+
+def _nearest_queries():
+    # a noisy torus (no symmetry, so few ties) and points at depths up to its tube's radius
+    V, F = analytic.torus(2.0, 0.5, 40, 24)
+    V, F = noise.apply(V, F, 0.01, np.random.default_rng(3))
+    caster = RayCaster(V, F, threads=2)
+    centroids, inward, _, _ = facet_frames(V, F, caster.diagonal)
+    depth = np.random.default_rng(5).uniform(0.0, 0.6, len(F))
+    return V, F, caster, centroids + inward * depth[:, None], depth
+
+
+def test_the_nearest_points_are_libigls_to_the_bit():
+    import igl
+
+    V, F, caster, points, depth = _nearest_queries()
+    tree = igl.AABB()
+    tree.init(V, F.astype(np.int64))
+    squared, facets, expected = tree.squared_distance(V, F.astype(np.int64), points)
+    distance, facet, nearest = caster.nearest_points(points, depth)  # the centroid is that near
+    np.testing.assert_array_equal(distance, np.sqrt(squared))
+    # where both picked one facet, one point; elsewhere two facets are equally near (most
+    # often through their shared corner, which is then the point of both)
+    same = facet == facets
+    np.testing.assert_array_equal(nearest[same], expected[same])
+    assert np.all(nearest == expected, axis=1).mean() > 0.99
+    for q, p, s in zip(nearest, points, squared):  # the point is as near as libigl's
+        assert ((q - p) ** 2).sum() == pytest.approx(s, rel=1e-14)
+
+
+def test_a_bound_too_small_still_gives_the_nearest_point():
+    V, F, caster, points, depth = _nearest_queries()
+    bounded, _, _ = caster.nearest_points(points, depth)
+    unbounded, _, _ = caster.nearest_points(points, np.zeros(len(points)))
+    np.testing.assert_array_equal(unbounded, bounded)
+    assert np.all(bounded <= depth * (1 + 1e-12))
+
+
+def test_the_nearest_points_are_those_of_the_casters_own_mesh():
+    V, F, caster, points, depth = _nearest_queries()
+    with pytest.raises(ValueError, match="the caster's own mesh"):
+        caster.core.nearest_points(V, F[:-1], tuple(caster.centre), caster.diagonal, points,
+                                   depth)
+    with pytest.raises(ValueError, match="bounds must hold"):
+        caster.nearest_points(points, depth[:-1])

@@ -24,7 +24,10 @@ the armadillo with every facet split into ``N²``, for sizes between the powers 
 
 With ``--mesh FILE ...`` it measures those files instead of the test meshes, and ``--only
 METHOD ...`` times only those registered estimators. ``units`` is ``core s / bare s``: the
-estimator's time in multiples of bare Embree's for the same rays.
+estimator's time in multiples of bare Embree's for the same rays; ``embreex`` is the
+estimator's time in multiples of bare embreex's for as many random inward first-hit rays from
+the mesh's centroids on the same threads (:func:`thickness.bench.scan.bare_embreex_rate`), the
+unit of the speed issue's "t at or under bare Embree on the sphere".
 
 With ``--compare REV [--against REV2]`` it times two revisions in one run instead
 (:mod:`thickness.bench.compare`): REV (side A) against REV2 (side B, by default the checkout
@@ -115,7 +118,7 @@ def main(argv=None):
               else bench_meshes())
     chosen = args.only or estimators.names()
     header = (f"{'mesh':24} {'facets':>7} {'method':16} {'n':>7} {'k':>5} {'rays':>10} "
-              f"{'core s':>7} {'bare s':>7} {'in embree':>9} {'units':>6}")
+              f"{'core s':>7} {'bare s':>7} {'in embree':>9} {'units':>6} {'embreex':>7}")
     for threads in args.threads:
         os.environ["THICKNESS_THREADS"] = str(threads)
         print(f"\nthreads: {threads}")
@@ -125,10 +128,12 @@ def main(argv=None):
                 estimator = scan.ESTIMATORS[method]
                 _, info = estimator(V, F, seed=args.seed, return_info=True)
                 rays, bare = bare_seconds(V, F, estimator, threads, seed=args.seed)
+                embreex = rays / scan.bare_embreex_rate(V, F, threads, args.seed, count=rays)
                 print(
                     f"{name:24} {len(F):>7} {method:16} {info['n']:>7} {info['k'] or '-'!s:>5} "
                     f"{rays:>10} {info['seconds']:>7.2f} {bare:>7.2f} "
-                    f"{bare / info['seconds']:>9.0%} {info['seconds'] / bare:>6.2f}",
+                    f"{bare / info['seconds']:>9.0%} {info['seconds'] / bare:>6.2f} "
+                    f"{info['seconds'] / embreex:>7.2f}",
                     flush=True,
                 )
             for method in chosen:
@@ -137,7 +142,7 @@ def main(argv=None):
                 _, info = estimators.estimator(method).estimate(V, F, seed=args.seed,
                                                                 return_info=True)
                 print(f"{name:24} {len(F):>7} {method:16} {'-':>7} {'-':>5} {info['rays']:>10} "
-                      f"{info['seconds']:>7.2f} {'-':>7} {'-':>9} {'-':>6}", flush=True)
+                      f"{info['seconds']:>7.2f} {'-':>7} {'-':>9} {'-':>6} {'-':>7}", flush=True)
 
 def _compare(args):
     if args.rounds < 1:

@@ -52,12 +52,13 @@ def subdivided_armadillo(level, frequency=1, shared=SHARED_MESHES):
     return np.ascontiguousarray(V, dtype=np.float64), np.ascontiguousarray(F, dtype=np.int64)
 
 
-def bare_embreex_rate(V, F, threads, seed=0):
+def bare_embreex_rate(V, F, threads, seed=0, count=None):
     """Rays per second bare embreex casts of random inward rays from the facet centroids.
 
-    Up to ``BARE_RAYS`` facets drawn at random, one ray each, uniform in the inward
-    hemisphere, started ``1e-6`` of the diagonal inside; ``threads`` Python threads each call
-    embreex's ``run`` (which releases the GIL) on their share.
+    Up to ``BARE_RAYS`` facets drawn at random, one ray each (or ``count`` rays from facets
+    drawn with replacement), uniform in the inward hemisphere, started ``1e-6`` of the
+    diagonal inside; ``threads`` Python threads each call embreex's ``run`` (which releases
+    the GIL) on their share.
     """
     import embreex.mesh_construction
     import embreex.rtcore_scene
@@ -66,7 +67,8 @@ def bare_embreex_rate(V, F, threads, seed=0):
     centroids, inward, _, degenerate = facet_frames(V, F, diagonal)
     rng = np.random.default_rng(seed)
     facets = np.flatnonzero(~degenerate)
-    facets = rng.choice(facets, size=min(BARE_RAYS, len(facets)), replace=False)
+    facets = (rng.choice(facets, size=min(BARE_RAYS, len(facets)), replace=False) if count is None
+              else rng.choice(facets, size=count, replace=True))
     directions = rng.normal(size=(len(facets), 3))
     directions /= np.linalg.norm(directions, axis=1, keepdims=True)
     flip = np.einsum("ij,ij->i", directions, inward[facets]) < 0

@@ -30,10 +30,14 @@ def inscribed_sphere(V, F, *, surface="mesh", seed=0, return_info=False):
     centre, it becomes the sphere tangent at ``p`` through ``q``, radius
     ``|q - p|^2 / (2 (q - p) . n)``, until ``q`` is no nearer than the radius or the radius
     moves by less than 1e-6 of the bounding-box diagonal (at most 100 rounds). Here the
-    first ray is Embree's (:class:`thickness.rays.ray_caster.RayCaster`) and the nearest points
-    come from one libigl AABB tree built once, where trimesh queries an R-tree in Python
-    (the same answers, ``tests/test_thickness_inscribed_sphere.py``; some 70 times faster on
-    a 19,800-facet ellipsoid).
+    first ray is Embree's (:class:`thickness.rays.ray_caster.RayCaster`), and so are the
+    nearest points: Embree's point query over the same scene visits the facets near each
+    centre, within the current radius (the ball through ``p`` holds the nearest point), and
+    each facet's closest point is computed in float64 as libigl's AABB tree computes it
+    (:meth:`~thickness.rays.ray_caster.RayCaster.nearest_points`), where trimesh queries an
+    R-tree in Python. The distances are libigl's bit for bit, and so are the radii but where
+    two facets are equally near along a shared edge, whose point either library may take
+    (``tests/test_thickness_inscribed_sphere.py``).
 
     Deterministic (``seed`` is ignored) and without a parameter to tune. On a triangle mesh
     it is not the smooth shape's thickness: with ``surface="mesh"`` the ball must stay inside
@@ -67,34 +71,36 @@ def inscribed_sphere(V, F, *, surface="mesh", seed=0, return_info=False):
         ``n`` and ``k`` (None), ``rays`` (cast, one per facet), ``seconds``, ``rounds``,
         ``degenerate``, ``unbounded``.
     """
-    import igl
-
     began = time.perf_counter()
     V, F = check_input(V, F)
     if surface not in SURFACES:
         raise ValueError(f"surface must be one of {', '.join(SURFACES)}, got {surface!r}")
     with RayCaster(V, F) as caster:
-        diagonal = caster.diagonal
-        centroids, inward, _, degenerate = facet_frames(V, F, diagonal)
-        cast_from = np.flatnonzero(~degenerate)
-        length, _ = caster.first_hit(centroids[cast_from], inward[cast_from], cast_from)
-        rays = caster.rays_cast
+        values, info = _shrink(V, F, caster, surface)
+    info["seconds"] = time.perf_counter() - began
+    return (values, info) if return_info else values
+
+
+def _shrink(V, F, caster, surface):
+    """The shrinking sphere of every facet: its radii ``(nf,)`` and the info's counts."""
+    diagonal = caster.diagonal
+    centroids, inward, _, degenerate = facet_frames(V, F, diagonal)
+    cast_from = np.flatnonzero(~degenerate)
+    length, _ = caster.first_hit(centroids[cast_from], inward[cast_from], cast_from)
+    rays = caster.rays_cast
     P, N = centroids[cast_from], inward[cast_from]
     radius = 0.5 * length
     if surface == "mesh":
-        tree = igl.AABB()
-        F64 = F.astype(np.int64)
-        tree.init(V, F64)
-
-        def nearest(C):
-            squared, _, Q = tree.squared_distance(V, F64, C)
-            return np.sqrt(squared), Q
+        def nearest(C, bound):
+            # the ball through P is tangent there, so the surface is within its radius of C
+            distance, _, Q = caster.nearest_points(C, bound)
+            return distance, Q
     else:  # scipy.spatial only here: its import is 70 ms of every job of the default surface
         from scipy.spatial import cKDTree
 
         cloud = cKDTree(V)
 
-        def nearest(C):
+        def nearest(C, _bound):
             distance, index = cloud.query(C)
             return distance, V[index]
 
@@ -104,7 +110,7 @@ def inscribed_sphere(V, F, *, surface="mesh", seed=0, return_info=False):
         rounds += 1
         which = np.flatnonzero(shrinking)
         centres = P[which] + N[which] * radius[which, None]
-        distance, Q = nearest(centres)
+        distance, Q = nearest(centres, radius[which])
         touching = np.abs(distance - radius[which]) < SPHERE_TOUCH * diagonal
         towards = Q - P[which]
         with np.errstate(divide="ignore", invalid="ignore"):
@@ -116,12 +122,9 @@ def inscribed_sphere(V, F, *, surface="mesh", seed=0, return_info=False):
         shrinking[which[touching | (before - after < SPHERE_CONVERGENCE * diagonal)]] = False
     values = np.full(len(F), np.nan)
     values[cast_from] = np.where(np.isfinite(radius) & (radius > 0), radius, np.nan)
-    if not return_info:
-        return values
     return values, {
-        "n": None, "k": None, "rays": int(rays), "seconds": time.perf_counter() - began,
-        "rounds": rounds, "degenerate": int(degenerate.sum()),
-        "unbounded": int(np.isnan(values[cast_from]).sum()),
+        "n": None, "k": None, "rays": int(rays), "rounds": rounds,
+        "degenerate": int(degenerate.sum()), "unbounded": int(np.isnan(values[cast_from]).sum()),
     }
 
 

@@ -70,6 +70,7 @@ class RayCaster:
         self.diagonal = float(np.linalg.norm(upper - lower))
         if not self.diagonal > 0:
             raise ValueError("the mesh has a zero bounding box: all vertices coincide")
+        self._vertices = np.ascontiguousarray(V)
         self._local_vertices = np.ascontiguousarray(self.local(V))
         self._triangles = np.ascontiguousarray(F, dtype=np.int64)
         self.threads = threads or thread_count()
@@ -240,6 +241,33 @@ class RayCaster:
         """
         origins = _rows(origins)
         return self.core.segments_clear(origins, _rows(offsets), _facets(ignore, len(origins)))
+
+    def nearest_points(self, points, bounds):
+        """The point of the mesh nearest to each point, in the mesh's own units.
+
+        Embree visits the facets whose bounds come within ``bounds[i]`` (with a margin over
+        its float32 rounding) of ``points[i]``, nearest first, and each facet's closest point
+        is computed in float64 from the mesh's own vertices; where no facet is that near,
+        every facet is looked at. A tie in distance goes to the lower facet.
+
+        Parameters
+        ----------
+        points : (n, 3) float
+        bounds : (n,) float
+            A distance within which the nearest point lies (an upper bound that prunes).
+
+        Returns
+        -------
+        distance : (n,) float64
+        facet : (n,) int64
+            The facet of the nearest point.
+        nearest : (n, 3) float64
+        """
+        points = _rows(points)
+        squared, facet, nearest = self.core.nearest_points(
+            self._vertices, self._triangles, tuple(self.centre), self.diagonal, points,
+            _values(bounds, len(points)))
+        return np.sqrt(squared), facet, nearest.reshape(-1, 3)
 
 
 def _rows(points):

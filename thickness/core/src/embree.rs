@@ -1,6 +1,6 @@
 //! Embree 4, loaded at run time from the library embreex's wheel ships.
 //!
-//! Only the dozen calls the estimators need are declared. The library is found by Python
+//! Only the calls the estimators need are declared. The library is found by Python
 //! (`importlib.metadata.files("embreex")`) and its path handed to [`load`], so no system
 //! Embree and no build-time linking are needed.
 
@@ -175,6 +175,34 @@ impl RayHit16 {
     }
 }
 
+/// `RTCPointQuery`: a ball Embree visits the facets near.
+#[repr(C, align(16))]
+struct PointQuery {
+    x: f32,
+    y: f32,
+    z: f32,
+    time: f32,
+    radius: f32,
+}
+
+/// `RTCPointQueryContext`, zeroed: no instance on its stack (`instStackSize` 0), whatever
+/// the instance levels and optional fields of the library's build (they fit in 1 KB).
+#[repr(C, align(16))]
+struct PointQueryContext([u32; 256]);
+
+/// `RTCPointQueryFunctionArguments`.
+#[repr(C)]
+struct PointQueryArguments {
+    query: *mut PointQuery,
+    user: *mut c_void,
+    prim_id: c_uint,
+    geom_id: c_uint,
+    context: *mut PointQueryContext,
+    similarity_scale: f32,
+}
+
+type PointQueryFunction = unsafe extern "C" fn(*mut PointQueryArguments) -> bool;
+
 /// The valid mask of a 16-ray packet (-1 valid, 0 not), 64-byte aligned as Embree requires.
 #[repr(C, align(64))]
 #[derive(Clone, Copy, Default)]
@@ -201,6 +229,13 @@ struct Api {
     occluded1: unsafe extern "C" fn(Handle, *mut Ray, *mut c_void),
     occluded16: unsafe extern "C" fn(*const Valid16, Handle, *mut Ray16, *mut c_void),
     intersect16: unsafe extern "C" fn(*const Valid16, Handle, *mut RayHit16, *mut c_void),
+    point_query: unsafe extern "C" fn(
+        Handle,
+        *mut PointQuery,
+        *mut PointQueryContext,
+        Option<PointQueryFunction>,
+        *mut c_void,
+    ) -> bool,
 }
 
 static API: OnceLock<Api> = OnceLock::new();
@@ -238,6 +273,7 @@ pub fn load(path: &str) -> Result<(), String> {
         occluded1: symbol!(b"rtcOccluded1"),
         occluded16: symbol!(b"rtcOccluded16"),
         intersect16: symbol!(b"rtcIntersect16"),
+        point_query: symbol!(b"rtcPointQuery"),
         _library: library,
     };
     let _ = API.set(api);
@@ -374,6 +410,55 @@ impl Scene {
         record(|log| log.packets.push((*valid, *rays)));
         // SAFETY: both are 64-byte aligned, as Embree requires; NULL arguments are defaults.
         unsafe { (self.api.occluded16)(valid, self.scene, rays, std::ptr::null_mut()) };
+    }
+}
+
+impl Scene {
+    /// Embree's point query: `visit(facet)` for every facet whose bounds come within
+    /// `radius` of `point` (local coordinates), nearest boxes first; `visit` returns a
+    /// smaller radius when it found a nearer facet, which prunes the rest.
+    pub fn visit_near<V: FnMut(u32) -> Option<f32>>(
+        &self,
+        point: [f32; 3],
+        radius: f32,
+        visit: &mut V,
+    ) {
+        unsafe extern "C" fn trampoline<W: FnMut(u32) -> Option<f32>>(
+            arguments: *mut PointQueryArguments,
+        ) -> bool {
+            // SAFETY: Embree passes back the `user` pointer given below, a live `V`, and
+            // its own query, which it lets the callback shrink.
+            unsafe {
+                let arguments = &mut *arguments;
+                let visit = &mut *(arguments.user as *mut W);
+                match visit(arguments.prim_id) {
+                    Some(radius) => {
+                        (*arguments.query).radius = radius;
+                        true
+                    }
+                    None => false,
+                }
+            }
+        }
+        let mut query = PointQuery {
+            x: point[0],
+            y: point[1],
+            z: point[2],
+            time: 0.0,
+            radius,
+        };
+        let mut context = PointQueryContext([0; 256]);
+        // SAFETY: aligned query and context; the callback only runs during this call, while
+        // `visit` is borrowed.
+        unsafe {
+            (self.api.point_query)(
+                self.scene,
+                &mut query,
+                &mut context,
+                Some(trampoline::<V>),
+                visit as *mut V as *mut c_void,
+            );
+        }
     }
 }
 

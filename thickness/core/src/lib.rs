@@ -13,7 +13,8 @@
 //!   `replay.rs`: the benchmark's bare replay of the rays Embree was sent;
 //! - `sdf.rs`: δ_SDF's robust means, neighbourhood, filling and smoothing;
 //!   `point_tree.rs` and `robust_distance.rs`: Algorithm 3's k-d tree and one query;
-//!   `morton.rs`: the Morton order rays are cast in.
+//!   `morton.rs`: the Morton order rays are cast in; `nearest.rs`: the point of the mesh
+//!   nearest to a point (the inscribed sphere).
 //!
 //! Its callers: `thickness/rays/ray_caster.py` (the caster), `thickness/estimators/t/
 //! robust_distance.py` (the point tree and Algorithm 3), `thickness/estimators/sdf/`
@@ -23,6 +24,7 @@ mod caster;
 mod embree;
 mod facets;
 mod morton;
+mod nearest;
 mod parallel;
 mod point_tree;
 mod replay;
@@ -498,7 +500,56 @@ impl Caster {
         });
         Ok((PyArray1::from_vec(py, sums), PyArray1::from_vec(py, counts)))
     }
+
+    /// The point of the caster's mesh nearest to each of `points`, looked for within
+    /// `bounds` of it ([`nearest::nearest_points`]), all in the mesh's own units:
+    /// `(squared distances (n,) f64, facets (n,) i64, points (3 n,) f64)`. `vertices` and
+    /// `triangles` are the mesh the caster was built from, in its own units; `centre` and
+    /// `diagonal` map them to the caster's local coordinates.
+    #[allow(clippy::too_many_arguments)]
+    fn nearest_points<'py>(
+        &self,
+        py: Python<'py>,
+        vertices: PyReadonlyArray2<'py, f64>,
+        triangles: PyReadonlyArray2<'py, i64>,
+        centre: [f64; 3],
+        diagonal: f64,
+        points: PyReadonlyArray2<'py, f64>,
+        bounds: PyReadonlyArray1<'py, f64>,
+    ) -> PyResult<NearestArrays<'py>> {
+        let vertices = rows3(&vertices, "vertices")?;
+        let triangles = triangles_of(&triangles, vertices.len())?;
+        if triangles.len() != self.core.facets.hit.len() {
+            return Err(value_error("triangles must be the caster's own mesh"));
+        }
+        let points = rows3(&points, "points")?;
+        let bounds = slice(&bounds, "bounds", points.len())?;
+        if diagonal.is_nan() || diagonal <= 0.0 {
+            return Err(value_error("diagonal must be positive"));
+        }
+        let mesh = nearest::Mesh {
+            vertices,
+            triangles: &triangles,
+            centre,
+            diagonal,
+        };
+        let found = self.run(py, |core| {
+            nearest::nearest_points(&core.scene, &mesh, points, bounds)
+        });
+        Ok((
+            PyArray1::from_iter(py, found.iter().map(|n| n.squared)),
+            PyArray1::from_iter(py, found.iter().map(|n| n.facet)),
+            PyArray1::from_iter(py, found.iter().flat_map(|n| n.point)),
+        ))
+    }
 }
+
+/// What [`Caster::nearest_points`] returns.
+type NearestArrays<'py> = (
+    Bound<'py, PyArray1<f64>>,
+    Bound<'py, PyArray1<i64>>,
+    Bound<'py, PyArray1<f64>>,
+);
 
 /// A k-d tree over points (local coordinates), walked by `Caster.robust_distance`.
 #[pyclass(frozen, module = "thickness._core")]
