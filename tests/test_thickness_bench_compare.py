@@ -23,3 +23,13 @@ def test_the_same_checkout_on_both_sides_times_each_side_alone(tmp_path):
     assert row["a_min"] <= row["a_median"] and row["b_min"] <= row["b_median"]
     assert row["ratio"] == pytest.approx(row["b_median"] / row["a_median"])
     assert compare.format_row(row).split()[:2] == ["sphere", "sdf"]
+
+
+def test_a_round_runs_any_estimator_of_the_public_api(tmp_path):
+    import analytic
+
+    side = compare.prepare("WORKTREE", tmp_path)
+    (row,) = compare.compare(side, side, {"sphere": analytic.sphere(1.0, 10, 8)}, tmp_path,
+                             rounds=1, threads=1, methods=("inscribed_sphere",))
+    assert compare.format_row(row).split()[:2] == ["sphere", "inscribed_sphere"]
+    assert row["a_min"] > 0

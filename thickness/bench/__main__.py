@@ -32,8 +32,9 @@ unit of the speed issue's "t at or under bare Embree on the sphere".
 With ``--compare REV [--against REV2]`` it times two revisions in one run instead
 (:mod:`thickness.bench.compare`): REV (side A) against REV2 (side B, by default the checkout
 as it is, ``WORKTREE``), each from its own locked environment in a scratch worktree, δ_SDF
-and t on the paper's sphere and bunny_hr, ``--rounds`` rounds alternating the sides in fresh
-processes; it prints each side's minimum and median and B's median over A's. The docs' speed
+and t (or ``--methods``) on the paper's sphere and bunny_hr, ``--rounds`` rounds alternating
+the sides in fresh processes; it prints each side's minimum and median and B's median over
+A's. The docs' speed
 tables, and every "faster" in a commit message, come from it.
 
 The numpy implementation the core replaced is gone; its results on the test meshes are kept
@@ -96,6 +97,10 @@ def main(argv=None):
     parser.add_argument("--against", metavar="REV2", default="WORKTREE",
                         help="with --compare: side B (default: this checkout as it is)")
     parser.add_argument("--rounds", type=int, default=5, help="with --compare: rounds per side")
+    parser.add_argument("--methods", nargs="+", default=["sdf", "t"], metavar="METHOD",
+                        choices=estimators.names(),
+                        help="with --compare: the estimators timed (default sdf t; each "
+                        "revision must have it)")
     parser.add_argument("--scratch", type=Path, default=Path("/tmp/thickness-bench-compare"),
                         help="with --compare: where the revisions are checked out and built")
     parser.add_argument("--mesh", type=Path, nargs="+", default=[], metavar="FILE",
@@ -157,7 +162,8 @@ def _compare(args):
     print(f"A: {a.revision} ({a.commit})  B: {b.revision} ({b.commit})  threads {threads}, "
           f"{args.rounds} rounds each, alternating, each in a fresh process")
     print(compare.HEADER, flush=True)
-    compare.compare(a, b, compare.bench_cases(SHARED_MESHES), args.scratch, args.rounds, threads)
+    compare.compare(a, b, compare.bench_cases(SHARED_MESHES), args.scratch, args.rounds, threads,
+                    args.methods)
 
 
 def _scan(args):

@@ -19,13 +19,14 @@ import numpy as np
 
 REPO = Path(__file__).resolve().parents[2]
 #: What one round runs in the revision's own interpreter: the mesh from an .npz, one estimate
-#: through the public API every revision has (thickness.robust, thickness.sdf), its time.
+#: through the public API (thickness.robust for t, else the function of the method's name:
+#: thickness.sdf, thickness.inscribed_sphere, ...), its time.
 ROUND = """
 import json, sys, time
 import numpy as np
 import thickness
 mesh = np.load(sys.argv[1])
-estimate = {"t": thickness.robust, "sdf": thickness.sdf}[sys.argv[2]]
+estimate = getattr(thickness, {"t": "robust"}.get(sys.argv[2], sys.argv[2]))
 began = time.perf_counter()
 estimate(mesh["V"], mesh["F"], seed=0)
 print(json.dumps({"seconds": time.perf_counter() - began}))
@@ -106,10 +107,10 @@ def compare(a, b, cases, scratch, rounds=5, threads=2, methods=("sdf", "t")):
     return rows
 
 
-HEADER = (f"{'case':26} {'method':6} {'A min':>7} {'A median':>8} {'B min':>7} {'B median':>8} "
-          f"{'B/A':>6}")
+HEADER = (f"{'case':26} {'method':16} {'A min':>7} {'A median':>8} {'B min':>7} "
+          f"{'B median':>8} {'B/A':>6}")
 
 
 def format_row(row):
-    return (f"{row['case']:26} {row['method']:6} {row['a_min']:7.2f} {row['a_median']:8.2f} "
+    return (f"{row['case']:26} {row['method']:16} {row['a_min']:7.2f} {row['a_median']:8.2f} "
             f"{row['b_min']:7.2f} {row['b_median']:8.2f} {row['ratio']:6.3f}")
