@@ -109,3 +109,25 @@ def test_a_program_started_from_a_large_process_reports_its_own_peak(tmp_path):
                          check=True).stdout
     assert 1 * 2**20 < int(out) < 200 * 2**20  # the child's own, not the parent's 400 MB
     del ballast
+
+
+def test_the_walk_rate_is_timed_on_ts_own_cloud():
+    from thickness.bench.walk_rate import walk_nanoseconds
+    from thickness.estimators.t.robust import robust
+
+    V, F = analytic.sphere(1.0, 12, 10)
+    _, info = robust(V, F, seed=0, n_tilde=2000, return_info=True)
+    nanoseconds, k, points = walk_nanoseconds(V, F, seed=0, repeats=1, n_tilde=2000)
+    assert (k, points) == (info["k"], info["points"]) and nanoseconds > 0
+
+
+def test_the_walk_rates_print_a_row_per_mesh(capsys, tmp_path, monkeypatch):
+    from meshes.write_ply import write_ply
+    from thickness.bench import walk_rate
+
+    write_ply(tmp_path / "ball.ply", *analytic.sphere(1.0, 12, 10))
+    monkeypatch.setattr(walk_rate, "walk_nanoseconds", lambda V, F, seed: (61.25, 7, 900))
+    main(["--walk", "--mesh", str(tmp_path / "ball.ply")])
+    rows = [line.split() for line in capsys.readouterr().out.splitlines()]
+    assert rows[0][-3:] == ["ns", "per", "neighbour"] and rows[1] == ["ball", "216", "7", "900",
+                                                                       "61.2"]

@@ -3,10 +3,10 @@
 import numpy as np
 import pytest
 import trimesh
+from sequential_reference import inscribed_sphere_by_libigl
 
 import analytic
 from meshes.load_mesh import load_mesh
-from sequential_reference import inscribed_sphere_by_libigl
 from thickness import inscribed_sphere
 from thickness.rays.facet_frames import facet_frames
 from thickness.rays.tolerances import SPHERE_TOUCH

@@ -143,7 +143,7 @@ def test_the_nearest_points_are_libigls_to_the_bit():
 
 
 def test_a_bound_too_small_still_gives_the_nearest_point():
-    V, F, caster, points, depth = _nearest_queries()
+    _, _, caster, points, depth = _nearest_queries()
     bounded, _, _ = caster.nearest_points(points, depth)
     unbounded, _, _ = caster.nearest_points(points, np.zeros(len(points)))
     np.testing.assert_array_equal(unbounded, bounded)

@@ -29,6 +29,10 @@ estimator's time in multiples of bare embreex's for as many random inward first-
 the mesh's centroids on the same threads (:func:`thickness.bench.scan.bare_embreex_rate`), the
 unit of the speed issue's "t at or under bare Embree on the sphere".
 
+With ``--walk`` it prints the best rate of t's neighbour walk alone on each mesh, in CPU
+nanoseconds per neighbour on one thread (:mod:`thickness.bench.walk_rate`), the third term of
+a run's floor (:mod:`thickness.bench.run_costs`).
+
 With ``--compare REV [--against REV2]`` it times two revisions in one run instead
 (:mod:`thickness.bench.compare`): REV (side A) against REV2 (side B, by default the checkout
 as it is, ``WORKTREE``), each from its own locked environment in a scratch worktree, δ_SDF
@@ -49,7 +53,7 @@ from pathlib import Path
 import analytic
 from meshes.load_mesh import load_mesh
 from thickness import _core, estimators
-from thickness.bench import compare, scan
+from thickness.bench import compare, scan, walk_rate
 from thickness.rays.ray_caster import RayCaster
 
 SHARED_MESHES = Path(__file__).resolve().parents[3] / "shared" / "meshes"
@@ -106,6 +110,9 @@ def main(argv=None):
     parser.add_argument("--mesh", type=Path, nargs="+", default=[], metavar="FILE",
                         help="these mesh files instead of the test meshes (a real mesh of 50k "
                         "to 100k facets: ../shared/meshes/db/nefertiti_low.obj)")
+    parser.add_argument("--walk", action="store_true",
+                        help="the neighbour walk's best rate on t's own clouds (ns per "
+                        "neighbour, one thread), the run floor's third term")
     parser.add_argument("--only", nargs="+", choices=estimators.names(), metavar="METHOD",
                         help="time only these registered estimators (default: every one)")
     args = parser.parse_args(argv)
@@ -121,6 +128,8 @@ def main(argv=None):
         parser.error(f"no mesh file {', '.join(missing)}: give paths to existing mesh files")
     meshes = ({path.stem: load_mesh(path) for path in args.mesh} if args.mesh
               else bench_meshes())
+    if args.walk:
+        return _walk(meshes, args.seed)
     chosen = args.only or estimators.names()
     header = (f"{'mesh':24} {'facets':>7} {'method':16} {'n':>7} {'k':>5} {'rays':>10} "
               f"{'core s':>7} {'bare s':>7} {'in embree':>9} {'units':>6} {'embreex':>7}")
@@ -164,6 +173,14 @@ def _compare(args):
     print(compare.HEADER, flush=True)
     compare.compare(a, b, compare.bench_cases(SHARED_MESHES), args.scratch, args.rounds, threads,
                     args.methods)
+
+
+def _walk(meshes, seed):
+    os.environ["THICKNESS_THREADS"] = "1"
+    print(f"{'mesh':24} {'facets':>7} {'k':>5} {'points':>7} {'ns per neighbour':>16}")
+    for name, (V, F) in meshes.items():
+        nanoseconds, k, points = walk_rate.walk_nanoseconds(V, F, seed)
+        print(f"{name:24} {len(F):>7} {k:>5} {points:>7} {nanoseconds:>16.1f}", flush=True)
 
 
 def _scan(args):
