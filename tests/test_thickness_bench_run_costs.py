@@ -53,6 +53,7 @@ def test_the_shares_fixed_cost_and_floor_of_a_run(workdir):
     assert costs["methods"] == {"t": [1, 10.0], "sdf": [1, 3.0], "cgal_sdf": [1, 5.0]}
     # fixed costs 10 - 9, 3 - 2.5, 5 - 4 (a deterministic estimator's seconds counted once)
     assert costs["fixed_median"] == 1.0 and costs["fixed_sum"] == 2.5
+    assert costs["fixed_medians"] == {"t": 1.0, "sdf": 0.5, "cgal_sdf": 1.0}
     parts = costs["floor_parts"]
     assert parts["t's rays"] == 6.0  # 6 M rays at 1 M/s
     assert parts["δ_SDF's rays"] == 0.5

@@ -89,7 +89,8 @@ def run_costs(workdir, *, t_rate, sdf_rate, walk_ns, cores=2):
     -------
     dict
         ``span``, ``job_seconds``, ``rules`` and ``methods`` (name -> (jobs, job-seconds)),
-        ``fixed_median``, ``fixed_sum``, ``estimate_jobs``, ``floor`` (seconds) and
+        ``fixed_median``, ``fixed_medians`` (method -> median), ``fixed_sum``,
+        ``estimate_jobs``, ``floor`` (seconds) and
         ``floor_parts`` (name -> seconds).
     """
     jobs = _job_records(workdir)
@@ -107,6 +108,9 @@ def run_costs(workdir, *, t_rate, sdf_rate, walk_ns, cores=2):
         methods[row["name"]][0] += 1
         methods[row["name"]][1] += row["wall"]
     fixed = [row["wall"] - row["own"] for row in estimates]
+    fixed_by_method = defaultdict(list)
+    for row, cost in zip(estimates, fixed):
+        fixed_by_method[row["name"]].append(cost)
     t_rays = sum(row["rays"] for row in estimates if row["method"] == "t")
     walks = sum(row["occlusion"] for row in estimates if row["method"] == "t")
     sdf_rays = sum(row["rays"] for row in estimates if row["method"] == "sdf")
@@ -122,6 +126,7 @@ def run_costs(workdir, *, t_rate, sdf_rate, walk_ns, cores=2):
         "span": span, "job_seconds": sum(s for _, s in rules.values()),
         "rules": dict(rules), "methods": dict(methods), "estimate_jobs": len(estimates),
         "fixed_median": statistics.median(fixed) if fixed else float("nan"),
+        "fixed_medians": {name: statistics.median(costs) for name, costs in fixed_by_method.items()},
         "fixed_sum": sum(fixed), "floor": sum(parts.values()), "floor_parts": parts,
         "rays": {"t": t_rays, "t occlusion": walks, "sdf": sdf_rays},
     }
@@ -135,9 +140,11 @@ def _print(costs, cores):
     for rule, (n, seconds) in sorted(costs["rules"].items(), key=lambda item: -item[1][1]):
         print(f"{rule:24} {n:>6} {seconds:>9.0f} {seconds / total:>6.1%}")
     estimate_total = sum(s for _, s in costs["methods"].values())
-    print(f"\n{'method (estimate jobs)':24} {'jobs':>6} {'job-s':>9} {'share':>6}")
+    print(f"\n{'method (estimate jobs)':24} {'jobs':>6} {'job-s':>9} {'share':>6} "
+          f"{'fixed s':>8}")
     for name, (n, seconds) in sorted(costs["methods"].items(), key=lambda item: -item[1][1]):
-        print(f"{name:24} {n:>6} {seconds:>9.0f} {seconds / estimate_total:>6.1%}")
+        print(f"{name:24} {n:>6} {seconds:>9.0f} {seconds / estimate_total:>6.1%} "
+              f"{costs['fixed_medians'][name]:>8.3f}")
     print(f"\nfixed cost of an estimate job (benchmark wall less the estimator's seconds): median "
           f"{costs['fixed_median']:.3f} s over {costs['estimate_jobs']} jobs, "
           f"{costs['fixed_sum']:.0f} job-s in all")
