@@ -72,21 +72,18 @@ pub fn cone_direction(n: &[f64; 3], x: &[f64; 3], y: &[f64; 3], lam: f64, theta:
 
 /// `f(i)` for every `i` of `order`, computed in that order (`per_item` at a time per worker)
 /// and returned in index order: `result[i] = f(i)`.
-pub fn map_in_order<T, S, F>(
+pub fn map_in_order<T: Send + Copy + Default, S>(
     order: &[u32],
     per_item: usize,
     init: impl Fn() -> S + Sync + Send,
-    f: F,
-) -> Vec<T>
-where
-    T: Send + Copy + Default,
-    F: Fn(usize, &mut S) -> T + Sync + Send,
-{
-    map_items_in_order(order, per_item, init, |indices, values, scratch| {
+    f: impl Fn(usize, &mut S) -> T + Sync + Send,
+) -> Vec<T> {
+    let each = |indices: &[u32], values: &mut [T], scratch: &mut S| {
         for (value, &i) in values.iter_mut().zip(indices) {
             *value = f(i as usize, scratch);
         }
-    })
+    };
+    map_items_in_order(order, per_item, init, each)
 }
 
 /// [`map_in_order`] with the work item whole: `f(indices, values, scratch)` fills
