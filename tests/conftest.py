@@ -13,8 +13,11 @@ def shared_meshes():
     return SHARED_MESHES
 
 
-#: Where a workflow run keeps what it computed from files' content, across runs.
+#: Where a workflow run keeps what it computed from files' content, across runs, and the
+#: caches there: the source analysis (Snakefile), the mesh files' facts and the analytic
+#: meshes' facet counts (analytic/common.smk, analytic.shape_facets).
 WORKFLOW_CACHES = Path(".snakemake") / "thickness-bench"
+CACHE_FILES = ("source_analysis.json", "mesh_files.json", "shape_facets.json")
 
 
 @pytest.fixture(scope="session")
@@ -25,7 +28,8 @@ def warm_workflow_caches(tmp_path_factory):
     analytic mesh to count its facets and reads the mesh files (3 s of each dry run of the
     default config). Those caches are keyed by what they were computed from (a file's
     content or its size and time, a shape's code and arguments), so a copy plans the same
-    DAG as a cold start, only sooner; the run's own fingerprints are not copied.
+    DAG as a cold start, only sooner; nothing else of the run (its fingerprints, its lock
+    record) is copied.
     """
     import shutil
     import subprocess
@@ -37,7 +41,9 @@ def warm_workflow_caches(tmp_path_factory):
         [sys.executable, "-m", "snakemake", "-s", str(repo / "Snakefile"), "--directory", str(warm),
          "-n", "--quiet", "rules"], capture_output=True, text=True, check=False)
     assert done.returncode == 0, done.stderr[-2000:]
-    caches = [p for p in (warm / WORKFLOW_CACHES).iterdir() if p.is_file()]
+    caches = [warm / WORKFLOW_CACHES / name for name in CACHE_FILES
+              if (warm / WORKFLOW_CACHES / name).is_file()]
+    assert caches, f"the dry run left none of {CACHE_FILES} in {warm / WORKFLOW_CACHES}"
 
     def seed(directory):
         target = Path(directory) / WORKFLOW_CACHES

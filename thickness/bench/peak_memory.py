@@ -48,8 +48,9 @@ def process_peak_bytes():
     The kernel's ``VmHWM``, the high-water mark of this program's own memory. Not
     ``getrusage``'s ``ru_maxrss``: Linux carries that across ``exec`` from the process that
     was replaced, which for a program started by ``subprocess`` (vfork) is the parent's peak:
-    a child of a 400 MB process read 427 MB there, where its own peak is 11 MB (the test). Where ``/proc`` has no
-    such field (not Linux), ``ru_maxrss`` is used (KiB on Linux, bytes on macOS).
+    a child of a 400 MB process read 427 MB there, where its own peak is 11 MB (the test).
+    Where ``/proc`` has no such field (not Linux), ``ru_maxrss`` is used (KiB on Linux, bytes
+    on macOS).
     """
     try:
         return _status_kib("VmHWM") * 1024

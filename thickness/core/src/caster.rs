@@ -128,7 +128,7 @@ fn dot32(a: &[f32; 3], b: &[f32; 3]) -> f32 {
 
 /// `origin + length * direction`, as numpy computes it (no fused multiply-add).
 #[inline]
-fn along(origin: &[f64; 3], direction: &[f64; 3], length: f64) -> [f64; 3] {
+pub fn along(origin: &[f64; 3], direction: &[f64; 3], length: f64) -> [f64; 3] {
     [
         origin[0] + length * direction[0],
         origin[1] + length * direction[1],

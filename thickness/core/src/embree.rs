@@ -426,7 +426,7 @@ impl Scene {
         unsafe extern "C" fn trampoline<W: FnMut(u32) -> Option<f32>>(
             arguments: *mut PointQueryArguments,
         ) -> bool {
-            // SAFETY: Embree passes back the `user` pointer given below, a live `V`, and
+            // SAFETY: Embree passes back the `user` pointer given below, a live `W`, and
             // its own query, which it lets the callback shrink.
             unsafe {
                 let arguments = &mut *arguments;

@@ -27,8 +27,9 @@ fn unit(a: &[f64; 3], norm: f64) -> [f64; 3] {
     }
 }
 
+/// `a - b`, component by component.
 #[inline]
-fn sub(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
+pub fn sub(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
     [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
 }
 

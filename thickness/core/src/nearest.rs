@@ -2,7 +2,9 @@
 //! Embree visits the facets whose bounds come near it, and each facet's closest point is
 //! computed in float64 in the mesh's own units, as libigl's `AABB::squared_distance` does.
 
+use crate::caster::along;
 use crate::embree::Scene;
+use crate::facets::sub;
 use rayon::prelude::*;
 
 /// Queries per work item.
@@ -13,24 +15,12 @@ const QUERIES_PER_ITEM: usize = 64;
 const RELATIVE_MARGIN: f64 = 1e-6;
 const ABSOLUTE_MARGIN: f64 = 4e-7;
 
-#[inline]
-fn sub(a: &[f64; 3], b: &[f64; 3]) -> [f64; 3] {
-    [a[0] - b[0], a[1] - b[1], a[2] - b[2]]
-}
-
+/// A float64 dot product summed `(x0 y0 + x1 y1) + x2 y2`, the order libigl's (Eigen's)
+/// squared distances come out of on this project's machines, where [`crate::caster::dot64`]
+/// follows numpy's: the distances are then libigl's bit for bit (the tests).
 #[inline]
 fn dot(a: &[f64; 3], b: &[f64; 3]) -> f64 {
     a[0] * b[0] + a[1] * b[1] + a[2] * b[2]
-}
-
-/// `origin + t along`, component by component.
-#[inline]
-fn along(origin: &[f64; 3], along: &[f64; 3], t: f64) -> [f64; 3] {
-    [
-        origin[0] + along[0] * t,
-        origin[1] + along[1] * t,
-        origin[2] + along[2] * t,
-    ]
 }
 
 /// The point of triangle `(a, b, c)` nearest to `p`: the Voronoi regions of its corners,
@@ -67,12 +57,7 @@ pub fn closest_on_triangle(p: &[f64; 3], a: &[f64; 3], b: &[f64; 3], c: &[f64; 3
     }
     let denom = 1.0 / (va + vb + vc);
     let (v, w) = (vb * denom, vc * denom);
-    let on_ab = along(a, &ab, v);
-    [
-        on_ab[0] + ac[0] * w,
-        on_ab[1] + ac[1] * w,
-        on_ab[2] + ac[2] * w,
-    ]
+    along(&along(a, &ab, v), &ac, w)
 }
 
 /// A mesh in its own units, with the map to the local coordinates of its Embree scene:
