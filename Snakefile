@@ -55,9 +55,14 @@ except WorkflowError:
     )
 
 from pipeline.job_fingerprint import CONTENT_ADDRESSED_OUTPUT, JobFingerprints
+from pipeline.step_job import use_light_preamble
 from pipeline.software_environment import environment_mismatch, lock_sha256, write_environment
 from distortions import names as _distortion_names
 from thickness.estimators import names as _estimator_names
+
+# Every job is a new Python process: its `snakemake` object unpickles without importing
+# Snakemake, about 0.1 s of each job's fixed cost (pipeline/step_job.py).
+use_light_preamble()
 
 #: What the run leaves out, and why (skipped.csv): each stage's planning adds its own.
 SKIPPED = []
