@@ -46,6 +46,22 @@ def test_t_holds_k_over_n_of_the_reference_and_the_others_hold_nothing():
 def test_an_unknown_estimator_is_refused_with_the_registered_names():
     with pytest.raises(ValueError, match="unknown estimator 'sfd': choose one of sdf, t"):
         estimators.estimator("sfd")
+    # a module of an estimator, a private name, a path: none is an estimator
+    for name in ("sdf.shape_diameter", "_private", "../t", "", None):
+        with pytest.raises(ValueError, match="unknown estimator"):
+            estimators.estimator(name)
+
+
+def test_a_job_imports_its_own_estimator_and_no_other():
+    import subprocess
+    import sys
+
+    probe = ("import sys; from thickness import estimators; e = estimators.estimator('sdf'); "
+             "estimators.deterministic('sdf'); estimators.unavailable('sdf'); "
+             "print(sorted({m.split('.')[2] for m in sys.modules "
+             "if m.startswith('thickness.estimators.')}))")
+    seen = subprocess.run([sys.executable, "-c", probe], capture_output=True, text=True, check=True)
+    assert seen.stdout.strip() == "['sdf']"
 
 
 def test_the_public_names_are_the_estimators_functions_imported_on_first_use():

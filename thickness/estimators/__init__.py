@@ -32,6 +32,7 @@ fingerprint of any other estimator's jobs. Modules import their heavy libraries 
 
 import functools
 import importlib
+import importlib.util
 import math
 import pkgutil
 
@@ -75,9 +76,14 @@ def estimator(name):
     ValueError
         ``name`` is not registered.
     """
-    if name not in names():
+    # Only its own module: a job imports one estimator, not every one that names() imports.
+    module = None
+    if isinstance(name, str) and name.isidentifier() and not name.startswith("_") and (
+            importlib.util.find_spec(f"{__name__}.{name}") is not None):
+        module = importlib.import_module(f"{__name__}.{name}")
+    if not (callable(getattr(module, "estimate", None)) and hasattr(module, "LABEL")):
         raise ValueError(f"unknown estimator {name!r}: choose one of {', '.join(names())}")
-    return importlib.import_module(f"{__name__}.{name}")
+    return module
 
 
 def label(name):
