@@ -11,7 +11,9 @@ cone rays the core builds from numpy's draws give, bit for bit, the first hits o
 directions, so the half-diameter cloud is numpy's too.
 """
 
+import importlib.machinery
 import importlib.metadata
+import importlib.util
 import subprocess
 import sys
 from pathlib import Path
@@ -145,12 +147,17 @@ def test_a_missing_embreex_is_named(monkeypatch):
     def not_installed(name):
         raise importlib.metadata.PackageNotFoundError(name)
 
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name: None)
     monkeypatch.setattr(importlib.metadata, "files", not_installed)
     with pytest.raises(RuntimeError, match="needs embreex"):
         embree_library.embree_library()
 
 
-def test_an_embreex_without_embree_4_is_named(monkeypatch):
+def test_an_embreex_without_embree_4_is_named(monkeypatch, tmp_path):
+    (tmp_path / "embreex").mkdir()  # a package folder with no library in or beside it
+    spec = importlib.machinery.ModuleSpec("embreex", None, is_package=True)
+    spec.submodule_search_locations.append(str(tmp_path / "embreex"))
+    monkeypatch.setattr(importlib.util, "find_spec", lambda name: spec)
     monkeypatch.setattr(importlib.metadata, "files", lambda name: [])
     with pytest.raises(RuntimeError, match=r"ships no Embree 4 library.*embreex >= 4.4"):
         embree_library.embree_library()
@@ -160,6 +167,11 @@ def test_the_library_found_is_embree_4_and_loads():
     path = embree_library.embree_library()
     assert "embree4" in Path(path).name and Path(path).is_file()
     _core.load_embree(path)
+
+
+def test_the_library_found_beside_the_package_is_the_one_its_wheel_lists():
+    listed = embree_library._listed_library()
+    assert Path(embree_library.embree_library()).resolve() == Path(listed).resolve()
 
 
 def test_a_library_that_cannot_be_opened_fails_with_its_path(tmp_path):

@@ -1,7 +1,8 @@
 """Where the Embree 4 library that embreex's wheel ships lies, for the compiled core."""
 
-import importlib.metadata
+import importlib.util
 import re
+from pathlib import Path
 
 #: The compiled core casts its rays with the Embree library of embreex's wheel, loaded without
 #: importing embreex: a job that loads it reruns when embreex's version moves
@@ -24,6 +25,23 @@ def embree_library():
     RuntimeError
         When embreex is not installed or its wheel carries no Embree 4 library.
     """
+    # Where the wheels put it (auditwheel's `embreex.libs`, delocate's `.dylibs`), found
+    # without importlib.metadata, whose import is 30 ms of every ray-casting job.
+    spec = importlib.util.find_spec("embreex")
+    if spec is not None and spec.submodule_search_locations:
+        package = Path(next(iter(spec.submodule_search_locations)))
+        beside = [package.parent / "embreex.libs", package / ".dylibs", package]
+        found = sorted(str(path) for folder in beside if folder.is_dir()
+                       for path in folder.iterdir() if _LIBRARY_NAME.search(path.name))
+        if found:
+            return found[0]
+    return _listed_library()
+
+
+def _listed_library():
+    """The library as the wheel's file list (its RECORD) names it."""
+    import importlib.metadata
+
     try:
         files = importlib.metadata.files("embreex") or []
     except importlib.metadata.PackageNotFoundError:
