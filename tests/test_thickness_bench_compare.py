@@ -33,3 +33,18 @@ def test_a_round_runs_any_estimator_of_the_public_api(tmp_path):
                              rounds=1, threads=1, methods=("inscribed_sphere",))
     assert compare.format_row(row).split()[:2] == ["sphere", "inscribed_sphere"]
     assert row["a_min"] > 0
+
+
+def test_a_jobs_fixed_cost_is_its_benchmark_wall_less_the_estimators_seconds(tmp_path):
+    import json
+
+    from thickness.bench import job_cost
+
+    side = compare.prepare("WORKTREE", tmp_path)
+    (row,) = job_cost.job_costs(side, side, tmp_path, rounds=1, methods=("sdf",))
+    results = tmp_path / f"jobs-{side.commit}" / "results"
+    bench = (results / "benchmarks/sphere/reference/sdf.tsv").read_text().splitlines()
+    wall = float(bench[1].split("\t")[0])
+    seconds = json.loads((results / "runs/sphere/reference/sdf.json").read_text())["seconds"]
+    assert row["b_min"] == pytest.approx(wall - sum(seconds))  # the side timed last
+    assert 0 < row["a_min"] < wall

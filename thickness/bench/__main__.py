@@ -39,7 +39,8 @@ as it is, ``WORKTREE``), each from its own locked environment in a scratch workt
 and t (or ``--methods``) on the paper's sphere and bunny_hr, ``--rounds`` rounds alternating
 the sides in fresh processes; it prints each side's minimum and median and B's median over
 A's. The docs' speed
-tables, and every "faster" in a commit message, come from it.
+tables, and every "faster" in a commit message, come from it. With ``--jobs`` it times each
+method's workflow job instead, its fixed cost (:mod:`thickness.bench.job_cost`).
 
 The numpy implementation the core replaced is gone; its results on the test meshes are kept
 in ``tests/data/numpy_path_seed0.npz``, which ``tests/test_thickness_core.py`` compares with
@@ -53,7 +54,7 @@ from pathlib import Path
 import analytic
 from meshes.load_mesh import load_mesh
 from thickness import _core, estimators
-from thickness.bench import compare, scan, walk_rate
+from thickness.bench import compare, job_cost, scan, walk_rate
 from thickness.rays.ray_caster import RayCaster
 
 SHARED_MESHES = Path(__file__).resolve().parents[3] / "shared" / "meshes"
@@ -101,6 +102,9 @@ def main(argv=None):
     parser.add_argument("--against", metavar="REV2", default="WORKTREE",
                         help="with --compare: side B (default: this checkout as it is)")
     parser.add_argument("--rounds", type=int, default=5, help="with --compare: rounds per side")
+    parser.add_argument("--jobs", action="store_true",
+                        help="with --compare: each method's workflow job fixed cost (the smoke "
+                        "sphere's reference runs rerun whole) instead of its estimate")
     parser.add_argument("--methods", nargs="+", default=["sdf", "t"], metavar="METHOD",
                         choices=estimators.names(),
                         help="with --compare: the estimators timed (default sdf t; each "
@@ -168,6 +172,13 @@ def _compare(args):
     except ValueError as error:
         raise SystemExit(f"thickness.bench: error: {error}") from None
     threads = args.threads[0]
+    if args.jobs:
+        print(f"A: {a.revision} ({a.commit})  B: {b.revision} ({b.commit})  {args.rounds} "
+              "rounds each, alternating: one workflow job per round, its benchmark wall less "
+              "the estimator's seconds")
+        print(job_cost.HEADER, flush=True)
+        job_cost.job_costs(a, b, args.scratch, args.rounds, args.methods)
+        return
     print(f"A: {a.revision} ({a.commit})  B: {b.revision} ({b.commit})  threads {threads}, "
           f"{args.rounds} rounds each, alternating, each in a fresh process")
     print(compare.HEADER, flush=True)

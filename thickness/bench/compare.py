@@ -35,11 +35,12 @@ print(json.dumps({"seconds": time.perf_counter() - began}))
 
 @dataclass(frozen=True)
 class Side:
-    """One revision, ready to run: its commit and its environment's interpreter."""
+    """One revision, ready to run: its commit, its environment's interpreter and its tree."""
 
     revision: str
     commit: str
     python: Path
+    tree: Path
 
 
 def _git(*args):
@@ -50,7 +51,8 @@ def _git(*args):
 def prepare(revision, scratch):
     """Check out ``revision`` under ``scratch`` and build its locked environment (once)."""
     if revision == "WORKTREE":  # the checkout this module runs from, as it is
-        return Side("WORKTREE", _git("rev-parse", "--short", "HEAD") + "+", Path(sys.executable))
+        return Side("WORKTREE", _git("rev-parse", "--short", "HEAD") + "+", Path(sys.executable),
+                    REPO)
     try:
         commit = _git("rev-parse", "--verify", f"{revision}^{{commit}}")
     except subprocess.CalledProcessError:
@@ -61,7 +63,7 @@ def prepare(revision, scratch):
             _git("worktree", "add", "--detach", "--force", str(tree), commit)
         print(f"building {revision} ({commit[:10]}) in {tree}: uv sync --locked", flush=True)
         subprocess.run(["uv", "sync", "--locked", "--quiet"], cwd=tree, check=True)
-    return Side(revision, commit[:10], tree / ".venv" / "bin" / "python")
+    return Side(revision, commit[:10], tree / ".venv" / "bin" / "python", tree)
 
 
 def bench_cases(shared):
