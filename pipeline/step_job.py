@@ -161,8 +161,8 @@ def use_light_preamble():
             searchpaths.append(path.get_basedir().get_path_or_uri(secret_free=True))
         return "\n".join([
             "######## snakemake preamble start (automatically inserted, do not edit) ########",
-            f"import sys; sys.path.extend({searchpaths!r}); import pickle; "
-            f"snakemake = pickle.loads({data!r}); {preamble_addendum}",
+            (f"import sys; sys.path.extend({searchpaths!r}); import pickle; "
+             f"snakemake = pickle.loads({data!r}); {preamble_addendum}"),
             "######## snakemake preamble end #########\n",
         ])
 

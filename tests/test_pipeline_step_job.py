@@ -5,8 +5,15 @@ import subprocess
 import sys
 import textwrap
 
-from snakemake.iocontainers import InputFiles, Log, OutputFiles, Params, ResourceList, Snakemake
-from snakemake.iocontainers import Wildcards
+from snakemake.iocontainers import (
+    InputFiles,
+    Log,
+    OutputFiles,
+    Params,
+    ResourceList,
+    Snakemake,
+    Wildcards,
+)
 
 from pipeline import step_job
 from pipeline.step_job import StepList, light_job, light_pickle
@@ -40,7 +47,7 @@ def test_the_light_job_holds_snakemakes_values_by_name_and_position():
         assert isinstance(ours, StepList)
         assert list(ours) == list(theirs) and len(ours) == len(theirs)
         assert ours.keys() == list(theirs.keys())
-        for name in theirs.keys():
+        for name in theirs:
             assert getattr(ours, name) == getattr(theirs, name)
     assert light.input.mesh == "a.ply" and list(light.input.meshes) == ["b.ply", "c.ply"]
     assert light.params.parameters == {"n": 30, "cone": (0.5, 60)}  # a tuple stays a tuple
@@ -124,7 +131,7 @@ def test_a_workflow_job_reads_its_values_without_importing_snakemake(tmp_path):
     (tmp_path / "step.py").write_text(STEP)
     (tmp_path / "Snakefile").write_text(textwrap.dedent(SNAKEFILE))
     done = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "--quiet"],
-                          cwd=tmp_path, capture_output=True, text=True)
+                          check=False, cwd=tmp_path, capture_output=True, text=True)
     assert done.returncode == 0, done.stderr
     light = json.loads((tmp_path / "light" / "t.json").read_text())
     assert light == {
