@@ -47,8 +47,8 @@ def test_the_light_job_holds_snakemakes_values_by_name_and_position():
         assert isinstance(ours, StepList)
         assert list(ours) == list(theirs) and len(ours) == len(theirs)
         assert ours.keys() == list(theirs.keys())
-        for name in theirs.keys():
-            assert getattr(ours, name) == getattr(theirs, name)
+        for name, value in theirs.items():  # a Namedlist iterates its values, not its names
+            assert getattr(ours, name) == value
     assert light.input.mesh == "a.ply" and list(light.input.meshes) == ["b.ply", "c.ply"]
     assert light.params.parameters == {"n": 30, "cone": (0.5, 60)}  # a tuple stays a tuple
     assert getattr(light.input, "reference_info", None) is None

@@ -8,10 +8,11 @@ the smoke profile's reference runs of its sphere (480 facets, so the estimate it
 in a scratch folder of each side, A and B alternating; the rounds' planning is not timed.
 """
 
-import json
 import statistics
 import subprocess
 from pathlib import Path
+
+from thickness.bench.run_costs import estimate_job
 
 #: The job timed: the smoke profile's reference runs of the sphere, by method.
 TARGET = "results/runs/sphere/reference/{method}.npy"
@@ -29,11 +30,9 @@ def _rerun(side, work, method):
         raise RuntimeError(f"{side.revision}: the {method} job failed: "
                            f"{done.stderr.strip()[-300:]}")
     results = Path(work) / "results"
-    lines = (results / "benchmarks" / "sphere" / "reference" / f"{method}.tsv").read_text()
-    wall = float(lines.splitlines()[1].split("\t")[0])
-    info = json.loads((results / "runs" / "sphere" / "reference" / f"{method}.json").read_text())
-    once = slice(1) if info.get("deterministic") else slice(None)  # as run_costs reads it
-    return wall - sum(info.get("seconds", [])[once])
+    job = estimate_job(results / "benchmarks" / "sphere" / "reference" / f"{method}.tsv",
+                       results / "runs" / "sphere" / "reference" / f"{method}.json")
+    return job["wall"] - job["own"]
 
 
 def job_costs(a, b, scratch, rounds=5, methods=("sdf", "t")):

@@ -57,17 +57,34 @@ def _estimate_jobs(workdir):
         info_file = root / "runs" / relative.with_suffix(".json")
         if not info_file.is_file():
             continue
-        info = json.loads(info_file.read_text())
-        lines = bench.read_text().splitlines()
-        wall = float(lines[1].split("\t")[0])
-        # a deterministic estimator ran once: its info repeats that run's seconds and rays
-        once = slice(1) if info.get("deterministic") else slice(None)
-        own = sum(info.get("seconds", [])[once])
-        rays = sum(info.get("rays", [])[once])
-        occlusion = sum(info.get("occlusion_rays", []))
-        rows.append({"name": info.get("name", relative.name), "method": info.get("method"),
-                     "wall": wall, "own": own, "rays": rays, "occlusion": occlusion})
+        rows.append(estimate_job(bench, info_file, relative.name))
     return rows
+
+
+def estimate_job(bench_file, info_file, name=None):
+    """One estimate job's wall time, its estimator's own seconds and the rays it cast.
+
+    Parameters
+    ----------
+    bench_file : Path
+        The job's ``benchmark:`` TSV.
+    info_file : Path
+        Its runs' info JSON.
+    name : str, optional
+        The name to give when the info holds none.
+
+    Returns
+    -------
+    dict
+        ``name, method, wall, own, rays, occlusion``; the job's fixed cost is ``wall - own``.
+    """
+    info = json.loads(Path(info_file).read_text())
+    wall = float(Path(bench_file).read_text().splitlines()[1].split("\t")[0])
+    # a deterministic estimator ran once: its info repeats that run's seconds and rays
+    once = slice(1) if info.get("deterministic") else slice(None)
+    return {"name": info.get("name", name), "method": info.get("method"), "wall": wall,
+            "own": sum(info.get("seconds", [])[once]), "rays": sum(info.get("rays", [])[once]),
+            "occlusion": sum(info.get("occlusion_rays", []))}
 
 
 def run_costs(workdir, *, t_rate, sdf_rate, walk_ns, cores=2):

@@ -41,6 +41,11 @@ class MeshRefused(ValueError):
     """An estimator cannot take this mesh (its message says why, in one line)."""
 
 
+def _is_estimator(module):
+    """Whether ``module`` (or None) is an estimator: it defines ``estimate`` and ``LABEL``."""
+    return callable(getattr(module, "estimate", None)) and hasattr(module, "LABEL")
+
+
 @functools.cache
 def names():
     """Names of the registered estimators, in registry order (their ``ORDER``, then by name).
@@ -54,7 +59,7 @@ def names():
         if entry.name.startswith("_"):
             continue
         module = importlib.import_module(f"{__name__}.{entry.name}")
-        if callable(getattr(module, "estimate", None)) and hasattr(module, "LABEL"):
+        if _is_estimator(module):
             found[entry.name] = getattr(module, "ORDER", math.inf)
     return tuple(sorted(found, key=lambda name: (found[name], name)))
 
@@ -81,7 +86,7 @@ def estimator(name):
     if isinstance(name, str) and name.isidentifier() and not name.startswith("_") and (
             importlib.util.find_spec(f"{__name__}.{name}") is not None):
         module = importlib.import_module(f"{__name__}.{name}")
-    if not (callable(getattr(module, "estimate", None)) and hasattr(module, "LABEL")):
+    if not _is_estimator(module):
         raise ValueError(f"unknown estimator {name!r}: choose one of {', '.join(names())}")
     return module
 

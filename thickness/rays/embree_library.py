@@ -26,7 +26,8 @@ def embree_library():
         When embreex is not installed or its wheel carries no Embree 4 library.
     """
     # Where the wheels put it (auditwheel's `embreex.libs`, delocate's `.dylibs`), found
-    # without importlib.metadata, whose import is 30 ms of every ray-casting job.
+    # without importlib.metadata, whose import (its email and zipfile
+    # modules) would be in every ray-casting job's fixed cost.
     spec = importlib.util.find_spec("embreex")
     if spec is not None and spec.submodule_search_locations:
         package = Path(next(iter(spec.submodule_search_locations)))
