@@ -40,6 +40,50 @@ def robust_distance_sequential(caster, D, Q, N, facets, k, d_max, reach=None):
     return np.array(t), np.array(visible)
 
 
+def half_diameter_points_sequential(caster, P, N, facets, *, rays, cone_angle, step, tau,
+                                    iterations, rng):
+    """Algorithm 2 as SPEC section 5 writes it: every round's rays built in numpy and cast
+    one first hit each, in the samples' order; returns ``(points, diameter)`` as
+    :func:`thickness.estimators.t.half_diameter_points.half_diameter_points` does."""
+    from thickness.rays.cone_directions import cone_draws, directions_from_draws
+    from thickness.rays.facet_frames import tangent_frames
+
+    P_local = caster.local(P)
+    frames = tangent_frames(N)
+    normal_length = caster.first_hit_local(P_local, N, facets)[0]
+
+    def minimum_length(active, angle):
+        lam, theta = cone_draws(len(active), rays, angle, rng)
+        directions = directions_from_draws(N[active], (frames[0][active], frames[1][active]),
+                                           lam, theta)
+        lengths = caster.first_hit_local(np.repeat(P_local[active], rays, axis=0),
+                                         directions.reshape(-1, 3),
+                                         np.repeat(facets[active], rays))[0]
+        shortest = np.min(lengths.reshape(-1, rays), axis=1)
+        return np.minimum(shortest, normal_length[active]) * caster.diagonal
+
+    active = np.arange(len(P))
+    diameter = minimum_length(active, cone_angle)
+    angle = cone_angle
+    for _ in range(iterations):
+        if len(active) == 0:
+            break
+        angle -= step
+        length = minimum_length(active, angle)
+        kept = []
+        for row, sample in enumerate(active):
+            with np.errstate(invalid="ignore"):
+                varies = abs(diameter[sample] - length[row]) / diameter[sample] > tau
+            if not varies:
+                diameter[sample] = length[row]
+                kept.append(sample)
+        active = np.array(kept, dtype=np.int64)
+    points = np.full_like(P, np.nan)
+    hit = np.isfinite(diameter)
+    points[hit] = P[hit] + 0.5 * diameter[hit, None] * N[hit]
+    return points, diameter
+
+
 def outlier_robust_mean_sequential(lengths):
     """Mean of the valid lengths within one population standard deviation of their median."""
     result = []

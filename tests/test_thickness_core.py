@@ -93,6 +93,31 @@ def test_cone_rays_built_in_the_core_are_numpys_to_the_bit(name, rays):
     np.testing.assert_array_equal(got, expected)
 
 
+@pytest.mark.parametrize("coherent", [True, False])
+def test_cones_cast_in_the_callers_order_give_the_same_minima(coherent):
+    # in_order: the samples laid out in cast_order and a subset of rows passed increasing,
+    # as the rounds of Algorithm 2 pass them; the minima are those of the core's own order
+    from thickness.rays.cone_directions import cone_draws
+    from thickness.rays.facet_frames import facet_frames, tangent_frames
+
+    V, F = _mesh("noisy_torus")
+    with RayCaster(V, F, coherent=coherent) as caster:
+        centroids, inward, _, _ = facet_frames(V, F, caster.diagonal)
+        origins = caster.local(centroids)
+        order = caster.cast_order(origins)
+        assert np.array_equal(np.sort(order), np.arange(len(F)))
+        assert np.array_equal(order, np.arange(len(F))) != coherent
+        rows = np.sort(np.random.default_rng(2).choice(len(F), size=len(F) // 3, replace=False))
+        lam, theta = cone_draws(len(rows), 5, 25.0, np.random.default_rng(4))
+        laid_out = [a[order] for a in (origins, inward, *tangent_frames(inward))]
+        expected = caster.cone_minimum_local(laid_out[0], laid_out[1], laid_out[2:], lam, theta,
+                                             order, rows)
+        got = caster.cone_minimum_local(laid_out[0], laid_out[1], laid_out[2:], lam, theta,
+                                        order, rows, in_order=True)
+    assert np.isfinite(got).mean() > 0.99
+    np.testing.assert_array_equal(got, expected)
+
+
 def test_the_walk_gives_points_by_distance_then_index():
     # a lattice: many exactly equal distances, so the tie order is what is tested
     grid = np.stack(np.meshgrid(*[np.arange(-3.0, 4.0)] * 3, indexing="ij"), -1).reshape(-1, 3)

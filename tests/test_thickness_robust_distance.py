@@ -1,9 +1,10 @@
-"""The batched robust distance equals the sequential Algorithm 3."""
+"""The batched robust distance equals the sequential Algorithm 3, and the half-diameter
+points the sequential rounds of Algorithm 2."""
 
 import numpy as np
 import pytest
 import trimesh
-from sequential_reference import robust_distance_sequential
+from sequential_reference import half_diameter_points_sequential, robust_distance_sequential
 
 import analytic
 import meshes
@@ -247,3 +248,37 @@ def test_a_first_visible_point_within_the_bound_keeps_its_exact_value():
         assert seen[0] == 4
         t, _ = function(caster, D, query, normal, facet, 4, d_max, [d_max])  # too short a reach
         assert np.isnan(t[0])
+
+
+@pytest.mark.parametrize("coherent", [True, False])
+@pytest.mark.parametrize("name", ["torus", "noisy_torus"])
+def test_half_diameter_points_equal_the_sequential_rounds_to_the_bit(name, coherent):
+    # the cones are cast from samples laid out in Morton order while the draws go to the
+    # active samples in index order: any mix-up of rows moves some sample's diameter
+    from distortions import noise
+
+    V, F = analytic.torus(2.0, 0.5, 40, 20)
+    if name == "noisy_torus":
+        V, F = noise.apply(V, F, 0.02, np.random.default_rng(3))
+    rng = np.random.default_rng(5)
+    with RayCaster(V, F, coherent=coherent) as caster:
+        centroids, inward, _, _ = facet_frames(V, F, caster.diagonal)
+        facets = rng.permutation(np.repeat(np.arange(len(F)), 3))
+        points = centroids[facets]
+        settings = {"rays": 5, "cone_angle": 25.0, "step": 2.0, "tau": 0.02, "iterations": 10}
+        cast = []
+        cone_minimum = caster.cone_minimum_local
+
+        def counting(*arguments, **keywords):
+            cast.append(len(arguments[6]))
+            return cone_minimum(*arguments, **keywords)
+
+        caster.cone_minimum_local = counting
+        got = half_diameter_points(caster, points, inward[facets], facets,
+                                   rng=np.random.default_rng(9), **settings)
+        expected = half_diameter_points_sequential(caster, points, inward[facets], facets,
+                                                   rng=np.random.default_rng(9), **settings)
+    # tau = 0.02 stops some cones early, so the later rounds cast a subset of the samples
+    assert cast[0] == cast[1] == len(points) and 0 < cast[-1] < cast[2] < len(points)
+    np.testing.assert_array_equal(got[1], expected[1])
+    np.testing.assert_array_equal(got[0], expected[0])

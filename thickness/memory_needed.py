@@ -5,13 +5,14 @@ from pathlib import Path
 #: Peak bytes per facet beyond the mesh, measured with :func:`thickness.bench.peak_memory.
 #: peak_memory` on the subdivided armadillo, rounded up by about a quarter. δ_SDF and t:
 #: ``python -m thickness.bench --scan 2 3 --split 19``, the largest of 467k, 1.87M and 10.5M
-#: facets (δ_SDF 465, t 707; below 467k facets :data:`FIXED_BYTES` covers them). libigl 254,
+#: facets (δ_SDF 465; t 745 at 1.87M and 719 at 10.5M since its samples are laid out in the
+#: cones' order, 707 before; below 467k facets :data:`FIXED_BYTES` covers them). libigl 254,
 #: the inscribed sphere 635, CGAL's tool 1,219: the largest of 117k, 467k and 1.87M, the
 #: inscribed sphere's before the caster's set-up moved into the core, which holds less. On the
 #: armadillo split once (117k facets): trimesh's ray 4,960 (its multiple-hit intersector and
 #: closest-point tree), MeshLab's SDF 423, the voxel local thickness 16 beyond its voxels at 64
 #: voxels (its grid, which the estimator bounds itself, is what it holds: 14 MB in all there).
-BYTES_PER_FACET = {"sdf": 600, "t": 900, "libigl_sdf": 350, "inscribed_sphere": 800,
+BYTES_PER_FACET = {"sdf": 600, "t": 950, "libigl_sdf": 350, "inscribed_sphere": 800,
                    "cgal_sdf": 1600, "trimesh_ray": 6200, "meshlab_sdf": 550,
                    "local_thickness": 100}
 #: Bytes per facet for an estimator measured nowhere: a generous bound.

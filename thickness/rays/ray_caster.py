@@ -158,7 +158,24 @@ class RayCaster:
         limit = np.full(count, UNLIMITED) if limit is None else _values(limit, count)
         return self.core.first_hit(origins, directions, ignore, limit)
 
-    def cone_minimum_local(self, origins, normals, frames, lam, theta, ignore, rows=None):
+    def cast_order(self, origins):
+        """The order the cone stages and searches cast from ``origins`` in.
+
+        Parameters
+        ----------
+        origins : (n, 3) float
+            In local coordinates.
+
+        Returns
+        -------
+        (n,) int64
+            Their Morton order (ties by index), or ``arange(n)`` when the caster was built
+            with ``coherent=False``.
+        """
+        return self.core.cast_order(_rows(origins))
+
+    def cone_minimum_local(self, origins, normals, frames, lam, theta, ignore, rows=None,
+                           in_order=False):
         """Shortest first hit (local length) of each origin's cone of rays, unlimited.
 
         The rays are those :func:`thickness.rays.cone_directions.directions_from_draws` makes of
@@ -176,6 +193,10 @@ class RayCaster:
         ignore : (n,) int
         rows : (m,) int, optional
             The origins to cast from (default: all, ``m = n``), read in place.
+        in_order : bool
+            Cast the cones in the order of ``rows`` (origins laid out in :meth:`cast_order`,
+            ``rows`` increasing, so the core reads them in sequence), instead of in Morton
+            order of their origins. The values are the same.
 
         Returns
         -------
@@ -186,7 +207,7 @@ class RayCaster:
         rows = np.arange(len(origins)) if rows is None else rows
         return self.core.cone_minimum(
             origins, _cones(normals, frames, lam, theta), _facets(ignore, len(origins)),
-            np.ascontiguousarray(rows, dtype=np.int64),
+            np.ascontiguousarray(rows, dtype=np.int64), bool(in_order),
         )
 
     def sdf_cone_means_local(self, origins, normals, frames, lam, theta, facets, outliers):

@@ -360,6 +360,18 @@ impl Caster {
         self.occlusion_rays.load(Ordering::Relaxed)
     }
 
+    /// The order the stages cast from `points` in: their Morton order, or their own order
+    /// when the caster is not coherent (`(n,) int64`, [`morton::cast_order`]).
+    fn cast_order<'py>(
+        &self,
+        py: Python<'py>,
+        points: PyReadonlyArray2<'py, f64>,
+    ) -> PyResult<Bound<'py, PyArray1<i64>>> {
+        let points = rows3(&points, "points")?;
+        let order = self.run(py, |core| morton::cast_order(points, core.coherent));
+        Ok(PyArray1::from_iter(py, order.into_iter().map(i64::from)))
+    }
+
     /// First hit of every ray (local coordinates): `(length (n,) f64, facet (n,) i64)`
     /// ([`stages::first_hits`]).
     fn first_hit<'py>(
@@ -397,7 +409,9 @@ impl Caster {
     /// `cones`: `(normals, x, y, lam, theta)`, the frames of every origin and the draws of
     /// the samples' cones, `(len(rows), rays)` each. The samples' arrays are read where they
     /// are (the rounds of Algorithm 2 cast fewer and fewer of them), so no copy of them is
-    /// made.
+    /// made. `in_order`: cast the cones in the order of `rows` (the caller laid its samples
+    /// out in [`Caster::cast_order`]), else in Morton order of their origins.
+    #[pyo3(signature = (origins, cones, ignore, rows, in_order = false))]
     fn cone_minimum<'py>(
         &self,
         py: Python<'py>,
@@ -405,6 +419,7 @@ impl Caster {
         cones: ConeArrays<'py>,
         ignore: PyReadonlyArray1<'py, i64>,
         rows: PyReadonlyArray1<'py, i64>,
+        in_order: bool,
     ) -> PyResult<Bound<'py, PyArray1<f64>>> {
         let origins = rows3(&origins, "origins")?;
         let n = origins.len();
@@ -415,7 +430,7 @@ impl Caster {
         }
         let cones = cones.cones(n, rows.len())?;
         let minimum = self.run(py, |core| {
-            stages::cone_minima(core, origins, &cones, ignore, rows)
+            stages::cone_minima(core, origins, &cones, ignore, rows, in_order)
         });
         Ok(PyArray1::from_vec(py, minimum))
     }

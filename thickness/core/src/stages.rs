@@ -84,19 +84,25 @@ pub fn first_hits(caster: &Caster, rays: &Rays) -> (Vec<f64>, Vec<i64>) {
 ///
 /// The rays of consecutive cones (neighbours in Morton order, so close in origin and
 /// direction) go to Embree 16 at a time, a packet spanning cones where a cone has fewer
-/// rays; each ray's answer is its single ray's ([`Caster::first_hits16`]).
+/// rays; each ray's answer is its single ray's ([`Caster::first_hits16`]). `in_order`: the
+/// cones are cast in the order of `rows`, which the caller has put in Morton order with its
+/// samples' arrays (so that they are read in sequence, not all over memory).
 pub fn cone_minima(
     caster: &Caster,
     origins: &[[f64; 3]],
     cones: &Cones,
     ignore: &[i64],
     rows: &[i64],
+    in_order: bool,
 ) -> Vec<f64> {
     let rays = cones.rays;
     let per_item = (RAYS_PER_ITEM / rays).max(1);
-    let starts: Vec<[f64; 3]> = rows.iter().map(|&r| origins[r as usize]).collect();
-    let order = morton::cast_order(&starts, caster.coherent);
-    drop(starts);
+    let order = if in_order {
+        (0..rows.len() as u32).collect()
+    } else {
+        let starts: Vec<[f64; 3]> = rows.iter().map(|&r| origins[r as usize]).collect();
+        morton::cast_order(&starts, caster.coherent)
+    };
     let init = || (Vec::new(), Vec::new(), Vec::new());
     map_items_in_order(
         &order,

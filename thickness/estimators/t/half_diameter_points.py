@@ -42,15 +42,32 @@ def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, i
 
     N = np.ascontiguousarray(N, dtype=np.float64)
     facets = np.ascontiguousarray(facets, dtype=np.int64)
-    frames = tangent_frames(N)
-    P_local = np.ascontiguousarray(caster.local(P))
+    # The samples' rows are laid out in the order their cones are cast (Morton order), so the
+    # core reads them in sequence; a round's draws still go to its active samples in index
+    # order (row j of the draws to active[j]), as the sequential definition has them.
+    P_cast = caster.local(P)
+    cast = caster.cast_order(P_cast)
+    row_of = np.empty(len(P), dtype=np.int64)
+    row_of[cast] = np.arange(len(P))
+    P_cast = np.ascontiguousarray(P_cast[cast])
+    N_cast = np.ascontiguousarray(N[cast])
+    facets_cast = np.ascontiguousarray(facets[cast])
+    frames_cast = tangent_frames(N_cast)
     # the normal ray is the same in every round: cast it once, compare it every round
-    normal_length, _ = caster.first_hit_local(P_local, N, facets)
+    normal_length, _ = caster.first_hit_local(P_cast, N_cast, facets_cast)
 
     def minimum_length(active, angle):
         lam, theta = cone_draws(len(active), rays, angle, rng)
-        shortest = caster.cone_minimum_local(P_local, N, frames, lam, theta, facets, active)
-        return np.minimum(shortest, normal_length[active]) * caster.diagonal
+        rows = row_of[active]
+        visit = _increasing(rows, len(P))
+        # np.take, not fancy indexing: six times faster on 116k rows of five draws; each
+        # rebinding frees the draws in their drawn order
+        lam = np.take(lam, visit, axis=0)
+        theta = np.take(theta, visit, axis=0)
+        shortest = np.empty(len(active))
+        shortest[visit] = caster.cone_minimum_local(P_cast, N_cast, frames_cast, lam, theta,
+                                                    facets_cast, rows[visit], in_order=True)
+        return np.minimum(shortest, normal_length[rows]) * caster.diagonal
 
     active = np.arange(len(P))
     diameter = minimum_length(active, cone_angle)
@@ -73,3 +90,11 @@ def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, i
     hit = np.isfinite(diameter)
     points[hit] = P[hit] + 0.5 * diameter[hit, None] * N[hit]
     return points, diameter
+
+
+def _increasing(rows, count):
+    """The positions of ``rows`` (distinct, in ``[0, count)``) ordered by their value: a
+    counting sort, in one pass over ``count`` slots."""
+    slot = np.full(count, -1, dtype=np.int64)
+    slot[rows] = np.arange(len(rows))
+    return slot[slot >= 0]
