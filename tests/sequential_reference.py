@@ -62,22 +62,27 @@ def half_diameter_points_sequential(caster, P, N, facets, *, rays, cone_angle, s
         shortest = np.min(lengths.reshape(-1, rays), axis=1)
         return np.minimum(shortest, normal_length[active]) * caster.diagonal
 
-    active = np.arange(len(P))
-    diameter = minimum_length(active, cone_angle)
-    angle = cone_angle
+    # round 0 opens the cone at cone_angle; round r closes it by r steps
+    angles = [cone_angle]
     for _ in range(iterations):
-        if len(active) == 0:
+        angles.append(angles[-1] - step)
+    diameter = np.empty(len(P))
+    active = list(range(len(P)))
+    for number, angle in enumerate(angles):
+        if not active:
             break
-        angle -= step
-        length = minimum_length(active, angle)
+        length = minimum_length(np.array(active, dtype=np.int64), angle)
+        if number == 0:
+            diameter[active] = length
+            continue
         kept = []
-        for row, sample in enumerate(active):
+        for sample, closed in zip(active, length):
             with np.errstate(invalid="ignore"):
-                varies = abs(diameter[sample] - length[row]) / diameter[sample] > tau
+                varies = abs(diameter[sample] - closed) / diameter[sample] > tau
             if not varies:
-                diameter[sample] = length[row]
+                diameter[sample] = closed
                 kept.append(sample)
-        active = np.array(kept, dtype=np.int64)
+        active = kept
     points = np.full_like(P, np.nan)
     hit = np.isfinite(diameter)
     points[hit] = P[hit] + 0.5 * diameter[hit, None] * N[hit]
