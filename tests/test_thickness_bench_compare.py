@@ -36,15 +36,20 @@ def test_a_round_runs_any_estimator_of_the_public_api(tmp_path):
 
 
 def test_a_jobs_fixed_cost_is_its_benchmark_wall_less_the_estimators_seconds(tmp_path):
+    import dataclasses
     import json
 
     from thickness.bench import job_cost
 
-    side = compare.prepare("WORKTREE", tmp_path)
-    (row,) = job_cost.job_costs(side, side, tmp_path, rounds=1, methods=("sdf",))
-    results = tmp_path / f"jobs-{side.commit}" / "results"
-    bench = (results / "benchmarks/sphere/reference/sdf.tsv").read_text().splitlines()
-    wall = float(bench[1].split("\t")[0])
-    seconds = json.loads((results / "runs/sphere/reference/sdf.json").read_text())["seconds"]
-    assert row["b_min"] == pytest.approx(wall - sum(seconds))  # the side timed last
-    assert 0 < row["a_min"] < wall
+    a = compare.prepare("WORKTREE", tmp_path)
+    # the same checkout under a second label, so that each side keeps its own workflow folder
+    # and its own last round's files (in one folder, B's round overwrites A's benchmark)
+    b = dataclasses.replace(a, commit=f"{a.commit}-b")
+    (row,) = job_cost.job_costs(a, b, tmp_path, rounds=1, methods=("sdf",))
+    for side, key in ((a, "a_min"), (b, "b_min")):
+        results = tmp_path / f"jobs-{side.commit}" / "results"
+        bench = (results / "benchmarks/sphere/reference/sdf.tsv").read_text().splitlines()
+        wall = float(bench[1].split("\t")[0])
+        seconds = json.loads((results / "runs/sphere/reference/sdf.json").read_text())["seconds"]
+        assert row[key] == pytest.approx(wall - sum(seconds))
+        assert 0 < row[key] < wall
