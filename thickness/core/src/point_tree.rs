@@ -6,8 +6,8 @@ use crate::caster::dot64;
 
 /// At most this many points in a leaf. Larger leaves mean fewer nodes to visit and more
 /// points to measure in each; the walk's order and values do not depend on it. t's searches
-/// take about 0.9 of the time of 8-point leaves with 24 to 48 (docs/results.md, "Two
-/// revisions in one run").
+/// take about 0.9 of the time of 8-point leaves with 24 to 48 (docs/results.md, "t's
+/// samples in the cones' order, and larger leaves").
 const LEAF_SIZE: usize = 32;
 
 struct Node {

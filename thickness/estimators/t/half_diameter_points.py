@@ -45,11 +45,12 @@ def half_diameter_points(caster, P, N, facets, *, rays, cone_angle, step, tau, i
     # The samples' rows are laid out in the order their cones are cast (Morton order), so the
     # core reads them in sequence; a round's draws still go to its active samples in index
     # order (row j of the draws to active[j]), as the sequential definition has them.
-    P_cast = caster.local(P)
-    cast = caster.cast_order(P_cast)
+    local = caster.local(P)
+    cast = caster.cast_order(local)
     row_of = np.empty(len(P), dtype=np.int64)
     row_of[cast] = np.arange(len(P))
-    P_cast = np.ascontiguousarray(P_cast[cast])
+    P_cast = np.ascontiguousarray(local[cast])
+    del local
     N_cast = np.ascontiguousarray(N[cast])
     facets_cast = np.ascontiguousarray(facets[cast])
     frames_cast = tangent_frames(N_cast)
