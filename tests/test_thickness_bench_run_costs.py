@@ -61,6 +61,9 @@ def test_the_shares_fixed_cost_and_floor_of_a_run(workdir):
     assert parts["the other estimators' own seconds"] == 2.0  # CGAL's 4 s on 2 cores
     assert parts["the other jobs"] == 1.5  # the mesh and the report, 3 s on 2 cores
     assert costs["floor"] == pytest.approx(6.0 + 0.5 + 0.1 + 2.0 + 1.5)
+    # one core free 100-101 and 109-111 while t ran alone, both but one 111-113 (the report)
+    assert costs["idle"] == (1.0 + 2.0, 2.0)
+    assert sum(costs["idle"]) == 2 * costs["span"] - costs["job_seconds"]
 
 
 def test_a_directory_without_a_run_is_one_line(tmp_path, capsys):

@@ -4,7 +4,8 @@ Read from what every run leaves: Snakemake's job records (``.snakemake/metadata`
 rule, start and end), the estimate jobs' ``benchmark:`` files and their info JSON (the
 estimator's own seconds and the rays it cast). It prints
 
-- the run's span (first job's start to last job's end) and its job-seconds;
+- the run's span (first job's start to last job's end), its job-seconds, and the core-seconds
+  on which no job ran (until the last estimate job ended, and after it);
 - the share of job-seconds per rule and, for the estimate jobs, per method;
 - a job's fixed cost: its ``benchmark:`` wall time less the estimator's own seconds (the
   interpreter, Snakemake's script preamble, imports, reading and writing), the median over
@@ -87,6 +88,33 @@ def estimate_job(bench_file, info_file, name=None):
             "occlusion": sum(info.get("occlusion_rays", []))}
 
 
+def _idle_core_seconds(intervals, cores, split):
+    """Core-seconds on which no job ran, before and after ``split``.
+
+    Parameters
+    ----------
+    intervals : iterable of (float, float)
+        Each job's start and end, seconds.
+    cores : int
+    split : float
+        The moment to split at (the end of the last estimate job).
+
+    Returns
+    -------
+    (float, float)
+        From the first job's start to ``split``, and from ``split`` to the last job's end:
+        at every moment, ``cores`` less the jobs running, when positive.
+    """
+    events = sorted([(start, 1) for start, _ in intervals] + [(end, -1) for _, end in intervals]
+                    + [(split, 0)])
+    idle = [0.0, 0.0]
+    running, previous = 0, events[0][0]
+    for moment, change in events:
+        idle[moment > split] += max(cores - running, 0) * (moment - previous)
+        running, previous = running + change, moment
+    return idle[0], idle[1]
+
+
 def run_costs(workdir, *, t_rate, sdf_rate, walk_ns, cores=2):
     """The span, the shares, the fixed cost and the floor of a finished run in ``workdir``.
 
@@ -107,8 +135,9 @@ def run_costs(workdir, *, t_rate, sdf_rate, walk_ns, cores=2):
     dict
         ``span``, ``job_seconds``, ``rules`` and ``methods`` (name -> (jobs, job-seconds)),
         ``fixed_median``, ``fixed_medians`` (method -> median), ``fixed_sum``,
-        ``estimate_jobs``, ``floor`` (seconds) and
-        ``floor_parts`` (name -> seconds).
+        ``estimate_jobs``, ``floor`` (seconds), ``floor_parts`` (name -> seconds) and
+        ``idle`` (core-seconds on which no job ran, until the last estimate job ended and
+        after it: Snakemake's scheduling between jobs and the DAG's narrow parts).
     """
     jobs = _job_records(workdir)
     if not jobs:
@@ -134,6 +163,10 @@ def run_costs(workdir, *, t_rate, sdf_rate, walk_ns, cores=2):
     others = sum(row["own"] for row in estimates if row["method"] not in RAY_METHODS)
     estimate_rules = {"estimate_reference", "estimate_floor", "estimate_distorted",
                       "estimate_k_sweep"}
+    last_estimate = max((end for rule, _, end, _ in jobs.values() if rule in estimate_rules),
+                        default=min(start for _, start, *_ in jobs.values()))
+    idle = _idle_core_seconds([(start, end) for _, start, end, _ in jobs.values()], cores,
+                             last_estimate)
     rest = sum(seconds for rule, (_, seconds) in rules.items() if rule not in estimate_rules)
     parts = {"t's rays": t_rays / t_rate, "δ_SDF's rays": sdf_rays / sdf_rate,
              "t's walked neighbours": walks * walk_ns * 1e-9 / cores,
@@ -145,7 +178,7 @@ def run_costs(workdir, *, t_rate, sdf_rate, walk_ns, cores=2):
         "fixed_median": statistics.median(fixed) if fixed else float("nan"),
         "fixed_medians": {name: statistics.median(costs) for name, costs in fixed_by_method.items()},
         "fixed_sum": sum(fixed), "floor": sum(parts.values()), "floor_parts": parts,
-        "rays": {"t": t_rays, "t occlusion": walks, "sdf": sdf_rays},
+        "rays": {"t": t_rays, "t occlusion": walks, "sdf": sdf_rays}, "idle": idle,
     }
 
 
@@ -153,6 +186,11 @@ def _print(costs, cores):
     total = costs["job_seconds"]
     print(f"span {costs['span'] / 60:.1f} min; {sum(n for n, _ in costs['rules'].values())} "
           f"jobs, {total / 60:.1f} job-minutes ({total / costs['span']:.2f} cores busy on average)")
+    before, after = costs["idle"]
+    print(f"idle cores: {(before + after) / 60:.1f} core-minutes with no job on them, "
+          f"{before / 60:.1f} until the last estimate job ended (Snakemake's scheduling between "
+          f"jobs, the DAG's narrow parts) and {after / 60:.1f} after it (the tables, figures "
+          "and report)")
     print(f"\n{'rule':24} {'jobs':>6} {'job-s':>9} {'share':>6}")
     for rule, (n, seconds) in sorted(costs["rules"].items(), key=lambda item: -item[1][1]):
         print(f"{rule:24} {n:>6} {seconds:>9.0f} {seconds / total:>6.1%}")
