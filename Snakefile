@@ -55,6 +55,7 @@ except WorkflowError:
     )
 
 from pipeline.job_fingerprint import CONTENT_ADDRESSED_OUTPUT, JobFingerprints
+from pipeline.project_bytecode import compile_project_bytecode
 from pipeline.step_job import use_light_preamble
 from pipeline.software_environment import environment_mismatch, lock_sha256, write_environment
 from distortions import names as _distortion_names
@@ -104,6 +105,8 @@ ENVIRONMENT_RECORD = "results/logs/environment.json"
 
 onstart:
     record_run()
+    # every job imports the project's modules: compile them once here, not in each job
+    compile_project_bytecode(ROOT)
     Path(INVOCATION_STARTED).parent.mkdir(parents=True, exist_ok=True)
     Path(INVOCATION_STARTED).write_text(datetime.datetime.now().isoformat())
     _mismatch = environment_mismatch(write_environment(ENVIRONMENT_RECORD, ROOT / "uv.lock"))

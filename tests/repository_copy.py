@@ -9,7 +9,8 @@ from pathlib import Path
 REPO = Path(__file__).resolve().parents[1]
 #: Everything the workflow reads of the repository: its code, config, profile and lock, the
 #: pyproject.toml that names the packages and the compiled core (the code fingerprints read
-#: it), and the built core and CGAL tool inside thickness/.
+#: it), and the built core and CGAL tool inside thickness/. The modules' bytecode comes along
+#: (its files keep their times, so Python takes it only for an unchanged module).
 WORKFLOW = ("Snakefile", "config", "profiles", "pipeline", "meshes", "analytic", "distortions",
             "thickness", "segmentation", "metrics", "reports", "pyproject.toml", "setup.py",
             "uv.lock")
@@ -23,7 +24,7 @@ def copy_repository(destination):
         source = REPO / name
         if source.is_dir():
             shutil.copytree(source, destination / name, symlinks=True,
-                            ignore=shutil.ignore_patterns("__pycache__", "target"))
+                            ignore=shutil.ignore_patterns("target"))
         else:
             shutil.copy2(source, destination / name)
     return destination
