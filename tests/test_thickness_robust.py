@@ -1,6 +1,8 @@
 """t on analytic shapes, against delta_SDF, and its invariances."""
 
 import importlib
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -361,3 +363,14 @@ def test_a_segment_grazing_its_own_facet_is_not_declared_clear(shared_meshes):
     V, F = meshes.load_mesh(shared_meshes / "lion_pose2.obj")
     t, info = thickness.robust(V, F, seed=0, bounded_search=False, return_info=True)
     assert np.isnan(t[1874]) and info["no_visible_queries"] == 1
+
+
+def test_a_workflow_job_computing_t_never_imports_the_progress_bars_library():
+    # tqdm is imported to show a bar only: 0.05 s of CPU in each job, which shows none
+    code = ("import sys, analytic, thickness.steps.estimate_runs; "
+            "from thickness import estimators; "
+            "t = estimators.estimator('t').estimate(*analytic.sphere(1.0, 6, 4), n_tilde=1e3); "
+            "print(int(t.size > 0), int('tqdm' in sys.modules))")
+    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
+                          check=True)
+    assert done.stdout.split() == ["1", "0"]

@@ -1,9 +1,10 @@
 """t: the robust, scale-dependent thickness of the paper (SPEC section 5)."""
 
+import contextlib
 import time
+import types
 
 import numpy as np
-from tqdm import tqdm
 
 from thickness.check_input import check_count, check_input, check_range
 from thickness.estimators.t.half_diameter_points import half_diameter_points
@@ -11,6 +12,20 @@ from thickness.estimators.t.point_normals import WEIGHTINGS, point_normals
 from thickness.estimators.t.robust_distance import robust_distance
 from thickness.rays.facet_frames import facet_frames
 from thickness.rays.ray_caster import RayCaster
+
+
+def _progress_bar(progress, **settings):
+    """tqdm's bar with ``settings`` when ``progress``; else one whose ``update`` does nothing.
+
+    tqdm is imported only for a bar: with the standard modules it loads, its import took
+    0.05 s of CPU (0.17 s for numpy and tqdm, 0.12 s for numpy alone), in workflow jobs that
+    never show one.
+    """
+    if not progress:
+        return contextlib.nullcontext(types.SimpleNamespace(update=lambda n=1: None))
+    from tqdm import tqdm
+
+    return tqdm(**settings)
 
 
 def robust(V, F, *, queries=None, n_tilde=1e5, m=72, k=None, k_over_n=None, rays=5,
@@ -118,8 +133,8 @@ def robust(V, F, *, queries=None, n_tilde=1e5, m=72, k=None, k_over_n=None, rays
                   np.concatenate([sample_facets, query_facets])) if queries_in_cloud
                  else (samples, sample_normals, sample_facets))
         cones_began = time.perf_counter()
-        with tqdm(total=iterations + 1, desc="t: cone rounds", unit="round",
-                  disable=not progress) as rounds:
+        with _progress_bar(progress, total=iterations + 1, desc="t: cone rounds",
+                           unit="round") as rounds:
             D, diameter = half_diameter_points(
                 caster, *cloud, rays=rays, cone_angle=cone_angle, step=step, tau=tau,
                 iterations=iterations, rng=rng, progress=rounds.update)
@@ -138,8 +153,8 @@ def robust(V, F, *, queries=None, n_tilde=1e5, m=72, k=None, k_over_n=None, rays
         reach = (np.where(np.isfinite(own), np.maximum(d_max * b, own), d_max * b)
                  if queries_in_cloud and bounded_search else None)
         search_began = time.perf_counter()
-        with tqdm(total=len(query_points), desc="t: queries", unit="q",
-                  disable=not progress) as bar:
+        with _progress_bar(progress, total=len(query_points), desc="t: queries",
+                           unit="q") as bar:
             values, visible = robust_distance(
                 caster, D, query_points, query_normals, query_facets, k, d_max * b,
                 reach=reach, progress=bar.update)
