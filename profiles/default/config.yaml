@@ -12,3 +12,10 @@ rerun-triggers: [mtime, params, input, software-env]
 # the jobs that were running are marked incomplete, and rerun instead of refused
 # (--rerun-incomplete), and the dead run's lock is removed (pipeline/run_lock.py).
 rerun-incomplete: true
+#
+# Each time it selects jobs, about once per finished job, Snakemake's scheduler reads the size
+# of every input of every ready job (its update_input_sizes). With the ~2,400 estimate jobs of
+# the paper-scale DAG ready at once, its main process took half a core of the 2 (py-spy: 80%
+# of its samples there). It chooses among 100 of them, drawn at random: enough to keep 2
+# cores, or the SLURM profile's 200 job slots, busy; no result depends on the order of jobs.
+scheduler-subsample: 100
