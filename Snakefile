@@ -56,6 +56,7 @@ except WorkflowError:
 
 from pipeline.job_fingerprint import CONTENT_ADDRESSED_OUTPUT, JobFingerprints
 from pipeline.project_bytecode import compile_project_bytecode
+from pipeline.scheduler_timers import coalesce_reevaluation_timers
 from pipeline.step_job import use_light_preamble
 from pipeline.software_environment import environment_mismatch, lock_sha256, write_environment
 from distortions import names as _distortion_names
@@ -64,6 +65,9 @@ from thickness.estimators import names as _estimator_names
 # Every job is a new Python process: its `snakemake` object unpickles without importing
 # Snakemake, about 0.1 s of each job's fixed cost (pipeline/step_job.py).
 use_light_preamble()
+# Snakemake's scheduler starts one more wake-up timer per round, without end while jobs are
+# ready: keep one pending (pipeline/scheduler_timers.py).
+coalesce_reevaluation_timers()
 
 #: What the run leaves out, and why (skipped.csv): each stage's planning adds its own.
 SKIPPED = []
