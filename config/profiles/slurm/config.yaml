@@ -25,10 +25,11 @@ cores: 1                       # CPUs of one SLURM job that runs a batch of jobs
 # default-resources:
 #   slurm_partition: "standard"
 #   slurm_account: "my_group"
-# A SLURM job costs about 5 s of overhead here (snakemake plans the DAG twice in it: in the
-# batch script and in its job step), so the many short jobs of a rule are batched: each SLURM
-# job runs up to N independent jobs of a group, one after another. A group must not hold jobs that depend on jobs of another group (the reference
-# runs, which the distorted runs of t read): a batch waits for all its inputs.
+# The many short jobs of a rule are batched, to spare the cluster's scheduler hundreds of tiny
+# jobs: each SLURM job runs up to N independent jobs of a group, one after another. Each of
+# them still starts Snakemake in its job step (about 4.4 s a job on the test node, whatever the
+# batch's size: docs/slurm.md). A group must not hold jobs that depend on jobs of another group
+# (the reference runs, which the distorted runs of t read): a batch waits for all its inputs.
 groups:
   - analytic_mesh=meshes
   - file_mesh=meshes
