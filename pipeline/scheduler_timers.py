@@ -6,14 +6,17 @@ in which jobs were ready by starting a ``threading.Timer`` that wakes it again o
 limit is retried. Each of those wake-ups runs a round, and the round starts another timer,
 while each finished job wakes the scheduler once more: the timers never die out while jobs are
 ready, and their number grows with every finished job (upstream: snakemake/snakemake#2967,
-"the number of threads of the main process gradually increases"). In the paper-scale run,
-with thousands of jobs ready, the main process held one timer thread per finished job and
-used 30 to 55% of a core on these rounds (docs/results.md, "Snakemake's own scheduling").
+"the number of threads of the main process gradually increases"). In paper-scale runs, with
+hundreds of jobs ready (471 after the first 190), the main process held 165 threads after 189
+finished jobs and used 42 to 57% of a core (docs/results.md, "Snakemake's own scheduling").
 One pending timer per delay is all the retry needs: a round that is still held back when it
 fires starts the next.
 """
 
 import threading
+
+#: Guards each scheduler's set of pending delays, which its timers' threads also change.
+_guard = threading.Lock()
 
 
 def coalesce_reevaluation_timers():
@@ -56,6 +59,3 @@ def coalesce_reevaluation_timers():
     schedule_reevaluation.coalesced = True
     JobScheduler._schedule_reevalutation = schedule_reevaluation
     return True
-
-
-_guard = threading.Lock()

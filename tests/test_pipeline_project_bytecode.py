@@ -4,6 +4,8 @@ import importlib.util
 import os
 import subprocess
 import sys
+import tomllib
+from pathlib import Path
 
 from pipeline.project_bytecode import PACKAGES, compile_project_bytecode
 
@@ -55,10 +57,7 @@ def test_a_module_that_does_not_compile_is_reported_not_raised(tmp_path):
     assert compile_project_bytecode(tmp_path, ["toy"]) is False
 
 
-def test_every_package_of_the_install_is_compiled(tmp_path):
-    import tomllib
-    from pathlib import Path
-
+def test_every_package_of_the_install_is_compiled():
     pyproject = tomllib.loads((Path(__file__).parents[1] / "pyproject.toml").read_text())
     top_level = {name.split(".")[0] for name in pyproject["tool"]["setuptools"]["packages"]}
     assert set(PACKAGES) == top_level

@@ -16,6 +16,7 @@ rerun-incomplete: true
 # Each time it selects jobs, about once per finished job, Snakemake's scheduler reads the size
 # of every input of every ready job (its update_input_sizes): with the paper-scale DAG's jobs
 # ready by the hundreds (471 after its first 190 jobs), its main process took half a core of
-# the 2 (py-spy: 80% of its samples there, with the timers of pipeline/scheduler_timers.py). It chooses among 100 of them, drawn at random: enough to keep 2
-# cores, or the SLURM profile's 200 job slots, busy; no result depends on the order of jobs.
+# the 2 (py-spy: 80% of its samples there, with the timers of pipeline/scheduler_timers.py).
+# It chooses among 100 of them, drawn at random: enough to keep 2 cores, or the SLURM
+# profile's 200 job slots, busy; no result depends on the order of jobs.
 scheduler-subsample: 100
