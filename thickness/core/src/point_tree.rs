@@ -148,6 +148,8 @@ pub struct Walk {
     batch: usize,
     exhausted: bool,
     stack: Vec<(u32, u64)>,
+    /// The buffers of [`sort_by_distance`].
+    sorting: SortScratch,
 }
 
 /// A point as the walk gives it: the caller's index, its offset from the query and the
@@ -238,7 +240,7 @@ impl Walk {
             }
         }
         keep_nearest(shell, wanted);
-        shell.sort_unstable();
+        sort_by_distance(shell, &mut self.sorting);
         self.cursor = 0;
         self.collected = shell.len();
         self.nearest = shell.first().map_or(0, |found| found.key);
@@ -272,7 +274,7 @@ impl Walk {
         } else {
             self.shell.append(&mut self.pending);
         }
-        self.shell.sort_unstable();
+        sort_by_distance(&mut self.shell, &mut self.sorting);
         self.cursor = 0;
     }
 
@@ -323,6 +325,68 @@ impl Walk {
             }
         }
     }
+}
+
+/// The buffers of [`sort_by_distance`], kept between calls.
+#[derive(Default)]
+struct SortScratch {
+    spare: Vec<Found>,
+    ends: Vec<u32>,
+}
+
+/// Below this many points a shell is sorted by comparisons alone.
+const BUCKET_SORT_FROM: usize = 64;
+
+/// Sort `found` as `sort_unstable` does (by key, then index), in about as many buckets as
+/// points over the range of the keys.
+///
+/// A shell's squared distances spread fairly evenly over their range (on a sheet of points,
+/// the count within `r` grows as `r^2`, and the keys are the squares' bits), so a bucket holds
+/// one or two points, and distributing them takes a few passes where a comparison sort takes
+/// `log2 n` rounds of unpredictable branches. The comparison sort was 40 to 50% of t's search
+/// on the paper's sphere (k = 4,327) and about 20% on the 19,800-facet ellipsoid, on one
+/// thread (docs/results.md, "t's shells sorted in buckets"). Each bucket is then sorted by
+/// comparisons; the order is total (indices are distinct), so the result is the comparison
+/// sort's, whatever the spread.
+fn sort_by_distance(found: &mut Vec<Found>, scratch: &mut SortScratch) {
+    let n = found.len();
+    if n < BUCKET_SORT_FROM {
+        found.sort_unstable();
+        return;
+    }
+    let (low, high) = found.iter().fold((u64::MAX, 0), |(low, high), f| {
+        (low.min(f.key), high.max(f.key))
+    });
+    let bucket_bits = n.next_power_of_two().trailing_zeros();
+    let span_bits = u64::BITS - (high - low).leading_zeros();
+    let shift = span_bits.saturating_sub(bucket_bits);
+    let bucket = |f: &Found| ((f.key - low) >> shift) as usize;
+    let SortScratch { spare, ends } = scratch;
+    ends.clear();
+    ends.resize((1 << bucket_bits) + 1, 0);
+    for f in found.iter() {
+        ends[bucket(f) + 1] += 1;
+    }
+    for b in 1..ends.len() {
+        ends[b] += ends[b - 1];
+    }
+    // `ends[b]` is where bucket `b` starts; after the scatter, where it ends
+    spare.clear();
+    spare.resize(n, found[0]);
+    for f in found.iter() {
+        let slot = &mut ends[bucket(f)];
+        spare[*slot as usize] = *f;
+        *slot += 1;
+    }
+    let mut start = 0;
+    for &end in &ends[..ends.len() - 1] {
+        let end = end as usize;
+        if end - start > 1 {
+            spare[start..end].sort_unstable();
+        }
+        start = end;
+    }
+    std::mem::swap(found, spare);
 }
 
 /// Keep the `count` nearest of `found` (unsorted, the `count`-th last), drop the rest.
@@ -393,4 +457,68 @@ fn farthest_distance(node: &Node, q: &[f64; 3]) -> f64 {
         reach[axis] = (q[axis] - node.lower[axis]).max(node.upper[axis] - q[axis]);
     }
     squared(&reach)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A small deterministic generator (SplitMix64), so the tests need no crate.
+    fn numbers(seed: u64) -> impl FnMut() -> u64 {
+        let mut state = seed;
+        move || {
+            state = state.wrapping_add(0x9E37_79B9_7F4A_7C15);
+            let mut z = state;
+            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+            z ^ (z >> 31)
+        }
+    }
+
+    fn shell(keys: impl Iterator<Item = u64>) -> Vec<Found> {
+        let keys: Vec<u64> = keys.collect();
+        // distinct indices in a shuffled order, positions as the walk would give them
+        let mut next = numbers(7);
+        let mut indices: Vec<u32> = (0..keys.len() as u32).collect();
+        for i in (1..indices.len()).rev() {
+            indices.swap(i, (next() % (i as u64 + 1)) as usize);
+        }
+        keys.iter()
+            .zip(indices)
+            .enumerate()
+            .map(|(position, (&key, index))| Found {
+                key,
+                index,
+                position: position as u32,
+            })
+            .collect()
+    }
+
+    fn sorts_as_comparisons(mut found: Vec<Found>) {
+        let mut expected = found.clone();
+        expected.sort_unstable();
+        sort_by_distance(&mut found, &mut SortScratch::default());
+        assert!(found == expected);
+    }
+
+    #[test]
+    fn bucket_sort_is_the_comparison_sort() {
+        for n in [0, 1, 2, 63, 64, 65, 454, 1000, 5424] {
+            let mut next = numbers(n as u64);
+            // squared distances spread over a shell, as the walk sees them
+            sorts_as_comparisons(shell((0..n).map(|_| {
+                (0.25 + 0.5 * (next() >> 11) as f64 / (1u64 << 53) as f64).to_bits()
+            })));
+            // every key equal: one bucket, ties by index
+            sorts_as_comparisons(shell((0..n).map(|_| 0.5f64.to_bits())));
+            // few distinct keys, many ties
+            sorts_as_comparisons(shell((0..n).map(|_| (1.0 + (next() % 3) as f64).to_bits())));
+            // the whole range of keys, and all in one bucket but one
+            sorts_as_comparisons(shell((0..n).map(|_| next())));
+            sorts_as_comparisons(shell((0..n).map(|i| if i == 0 { u64::MAX } else { 3 })));
+            // zero, subnormal, infinite and NaN squares
+            let odd = [0.0, f64::MIN_POSITIVE / 4.0, 1e300, f64::INFINITY, f64::NAN];
+            sorts_as_comparisons(shell((0..n).map(|i| odd[i % odd.len()].to_bits())));
+        }
+    }
 }
