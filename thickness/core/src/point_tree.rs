@@ -148,7 +148,7 @@ pub struct Walk {
     batch: usize,
     exhausted: bool,
     stack: Vec<(u32, u64)>,
-    /// The buffers of [`sort_by_distance`].
+    /// The buffers of [`sort_nearest`].
     sorting: SortScratch,
 }
 
@@ -239,8 +239,8 @@ impl Walk {
                 push_children(&mut self.stack, tree, left, right, &q);
             }
         }
-        keep_nearest(shell, wanted);
-        sort_by_distance(shell, &mut self.sorting);
+        sort_nearest(shell, wanted, &mut self.sorting);
+        shell.truncate(wanted);
         self.cursor = 0;
         self.collected = shell.len();
         self.nearest = shell.first().map_or(0, |found| found.key);
@@ -268,13 +268,9 @@ impl Walk {
             self.exhausted = self.collected == tree.len();
         }
         self.shell.clear();
-        if self.pending.len() > wanted {
-            self.pending.select_nth_unstable(wanted);
-            self.shell.extend(self.pending.drain(..wanted));
-        } else {
-            self.shell.append(&mut self.pending);
-        }
-        sort_by_distance(&mut self.shell, &mut self.sorting);
+        sort_nearest(&mut self.pending, wanted, &mut self.sorting);
+        let taken = wanted.min(self.pending.len());
+        self.shell.extend(self.pending.drain(..taken));
         self.cursor = 0;
     }
 
@@ -327,7 +323,7 @@ impl Walk {
     }
 }
 
-/// The buffers of [`sort_by_distance`], kept between calls.
+/// The buffers of [`sort_nearest`], kept between calls.
 #[derive(Default)]
 struct SortScratch {
     spare: Vec<Found>,
@@ -337,18 +333,20 @@ struct SortScratch {
 /// Below this many points a shell is sorted by comparisons alone.
 const BUCKET_SORT_FROM: usize = 64;
 
-/// Sort `found` as `sort_unstable` does (by key, then index), in about as many buckets as
-/// points over the range of the keys.
+/// Move the `count` nearest of `found` (by key, then index, as `sort_unstable` orders them)
+/// to its front, sorted; the others follow in no particular order.
 ///
-/// A shell's squared distances spread fairly evenly over their range (on a sheet of points,
-/// the count within `r` grows as `r^2`, and the keys are the squares' bits), so a bucket holds
-/// one or two points, and distributing them takes a few passes where a comparison sort takes
-/// `log2 n` rounds of unpredictable branches. The comparison sort was 40 to 50% of t's search
-/// on the paper's sphere (k = 4,327) and about 20% on the 19,800-facet ellipsoid, on one
-/// thread (docs/results.md, "t's shells sorted in buckets"). Each bucket is then sorted by
-/// comparisons; the order is total (indices are distinct), so the result is the comparison
-/// sort's, whatever the spread.
-fn sort_by_distance(found: &mut Vec<Found>, scratch: &mut SortScratch) {
+/// The points are distributed into about as many buckets as there are over the range of
+/// their keys, and the buckets sorted by comparisons, in order, until `count` points are
+/// sorted. A shell's squared distances spread fairly evenly over their range (on a sheet of
+/// points, the count within `r` grows as `r^2`, and the keys are the squares' bits), so a
+/// bucket holds one or two points, and distributing them takes a few passes where a
+/// comparison sort takes `log2 n` rounds of unpredictable branches. The comparison sort, after
+/// a selection of the nearest, was 40 to 50% of t's search on the paper's sphere (k = 4,327)
+/// and about 20% on the 19,800-facet ellipsoid, on one thread (docs/results.md, "t's shells
+/// sorted in buckets"). The order is total (indices are distinct), so the front is the
+/// comparison sort's, whatever the spread.
+fn sort_nearest(found: &mut Vec<Found>, count: usize, scratch: &mut SortScratch) {
     let n = found.len();
     if n < BUCKET_SORT_FROM {
         found.sort_unstable();
@@ -380,6 +378,9 @@ fn sort_by_distance(found: &mut Vec<Found>, scratch: &mut SortScratch) {
     }
     let mut start = 0;
     for &end in &ends[..ends.len() - 1] {
+        if start >= count {
+            break;
+        }
         let end = end as usize;
         if end - start > 1 {
             spare[start..end].sort_unstable();
@@ -494,11 +495,20 @@ mod tests {
             .collect()
     }
 
-    fn sorts_as_comparisons(mut found: Vec<Found>) {
+    /// `sort_nearest` against a full comparison sort, for several counts: the front sorted
+    /// alike, the rest the same points.
+    fn sorts_as_comparisons(found: Vec<Found>) {
         let mut expected = found.clone();
         expected.sort_unstable();
-        sort_by_distance(&mut found, &mut SortScratch::default());
-        assert!(found == expected);
+        let n = found.len();
+        for count in [1, n / 3, n.saturating_sub(1), n, n + 5] {
+            let mut sorted = found.clone();
+            sort_nearest(&mut sorted, count, &mut SortScratch::default());
+            let front = count.min(n);
+            assert!(sorted[..front] == expected[..front], "n {n}, count {count}");
+            sorted.sort_unstable();
+            assert!(sorted == expected, "n {n}, count {count}: points lost");
+        }
     }
 
     #[test]
