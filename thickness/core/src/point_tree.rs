@@ -336,9 +336,9 @@ const BUCKET_SORT_FROM: usize = 64;
 /// Move the `count` nearest of `found` (by key, then index, as `sort_unstable` orders them)
 /// to its front, sorted; the others follow in no particular order.
 ///
-/// The points are distributed into about as many buckets as there are over the range of
-/// their keys, and the buckets sorted by comparisons, in order, until `count` points are
-/// sorted. A shell's squared distances spread fairly evenly over their range (on a sheet of
+/// The points are distributed over the range of their keys into buckets, a power of two of
+/// them and at least as many as the points, and the buckets sorted by comparisons, in order,
+/// until `count` points are sorted. A shell's squared distances spread fairly evenly over their range (on a sheet of
 /// points, the count within `r` grows as `r^2`, and the keys are the squares' bits), so a
 /// bucket holds one or two points, and distributing them takes a few passes where a
 /// comparison sort takes `log2 n` rounds of unpredictable branches. The comparison sort, after
