@@ -342,8 +342,8 @@ const BUCKET_SORT_FROM: usize = 64;
 /// points, the count within `r` grows as `r^2`, and the keys are the squares' bits), so a
 /// bucket holds one or two points, and distributing them takes a few passes where a
 /// comparison sort takes `log2 n` rounds of unpredictable branches. The comparison sort, after
-/// a selection of the nearest, was 40 to 50% of t's search on the paper's sphere (k = 4,327)
-/// and about 20% on the 19,800-facet ellipsoid, on one thread (docs/results.md, "t's shells
+/// a selection of the nearest, was 39 to 52% of t's search on the paper's sphere (k = 4,327)
+/// and 17 to 23% on the 19,800-facet ellipsoid, on one thread (docs/results.md, "t's shells
 /// sorted in buckets"). The order is total (indices are distinct), so the front is the
 /// comparison sort's, whatever the spread.
 fn sort_nearest(found: &mut Vec<Found>, count: usize, scratch: &mut SortScratch) {
