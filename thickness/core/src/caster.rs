@@ -380,18 +380,21 @@ impl Caster {
         let PacketScratch {
             segments,
             rows,
+            buckets,
             order,
             counts,
         } = scratch;
         segments.clear();
         rows.clear();
+        buckets.clear();
         for (row, offset) in offsets.iter().enumerate() {
             if let Some(segment) = self.segment(origin, offset) {
+                buckets.push(direction_bucket(&segment.ray.dir));
                 segments.push(segment);
                 rows.push(row);
             }
         }
-        sort_by_direction(segments, order, counts);
+        sort_by_bucket(buckets, order, counts);
         count_rays(segments.len() as u64, segments.len() as u64);
         let mut packet = Ray16::default();
         for lanes in order.chunks(16) {
@@ -415,6 +418,8 @@ impl Caster {
 pub struct PacketScratch {
     segments: Vec<Segment>,
     rows: Vec<usize>,
+    /// Each segment's [`direction_bucket`].
+    buckets: Vec<u8>,
     order: Vec<usize>,
     counts: Vec<usize>,
 }
@@ -423,7 +428,7 @@ pub struct PacketScratch {
 const DIRECTION_BUCKETS: usize = 6 * 16;
 
 #[inline]
-fn direction_bucket(d: &[f32; 3]) -> usize {
+fn direction_bucket(d: &[f32; 3]) -> u8 {
     let a = [d[0].abs(), d[1].abs(), d[2].abs()];
     let axis = if a[0] >= a[1] && a[0] >= a[2] {
         0
@@ -433,26 +438,28 @@ fn direction_bucket(d: &[f32; 3]) -> usize {
         2
     };
     let (first, second) = ((axis + 1) % 3, (axis + 2) % 3);
-    let cell = |x: f32| (((x / a[axis] + 1.0) * 2.0) as usize).min(3);
+    // the quarter of [-a, a] that x falls in, by comparisons (a division was 8% of t's
+    // search on the paper's sphere); a bucket only groups rays into packets
+    let half = 0.5 * a[axis];
+    let cell = |x: f32| usize::from(x >= -half) + usize::from(x >= 0.0) + usize::from(x >= half);
     let face = 2 * axis + usize::from(d[axis] < 0.0);
-    16 * face + 4 * cell(d[first]) + cell(d[second])
+    (16 * face + 4 * cell(d[first]) + cell(d[second])) as u8
 }
 
-/// `order`: the indices of `segments` grouped by direction bucket (a counting sort, stable).
-fn sort_by_direction(segments: &[Segment], order: &mut Vec<usize>, counts: &mut Vec<usize>) {
+/// `order`: the indices of `buckets` grouped by bucket (a counting sort, stable).
+fn sort_by_bucket(buckets: &[u8], order: &mut Vec<usize>, counts: &mut Vec<usize>) {
     counts.clear();
     counts.resize(DIRECTION_BUCKETS + 1, 0);
-    for segment in segments {
-        counts[direction_bucket(&segment.ray.dir) + 1] += 1;
+    for &bucket in buckets {
+        counts[bucket as usize + 1] += 1;
     }
     for bucket in 0..DIRECTION_BUCKETS {
         counts[bucket + 1] += counts[bucket];
     }
     order.clear();
-    order.resize(segments.len(), 0);
-    for (i, segment) in segments.iter().enumerate() {
-        let bucket = direction_bucket(&segment.ray.dir);
-        order[counts[bucket]] = i;
-        counts[bucket] += 1;
+    order.resize(buckets.len(), 0);
+    for (i, &bucket) in buckets.iter().enumerate() {
+        order[counts[bucket as usize]] = i;
+        counts[bucket as usize] += 1;
     }
 }
