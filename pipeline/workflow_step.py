@@ -25,7 +25,7 @@ from .software_environment import environment_log_line
 EXPECTED = (ValueError, OSError)
 
 
-def run_step(snakemake, main):
+def run_step(snakemake, main, *, end_process=True):
     """Call ``main(snakemake)`` with stdout and stderr appended to the job's log.
 
     The log's first line names the lock (its SHA-256) and the versions of the libraries that
@@ -33,12 +33,23 @@ def run_step(snakemake, main):
     of the log when ``main`` raises one of :data:`EXPECTED`, or when the process computing it
     is killed (:func:`_watched`).
 
+    With ``end_process`` (as in every job), the job's process then ends at once with
+    ``os._exit``, its status the step's: ``main`` ran in a child that wrote and closed every
+    output, and this process has closed the log and flushed its streams, so the interpreter's
+    teardown of the modules the job imported has nothing left to do. It took 15 to 40 ms of
+    every job (a fifth of a small estimate job's fixed cost, docs/results.md "A job's fixed
+    cost"). Where there is no ``fork`` the step runs in this process, which then ends as any
+    other.
+
     Parameters
     ----------
     snakemake : snakemake.script.Snakemake
         The object Snakemake injects into a ``script:``.
     main : callable
         Takes ``snakemake``; raises on failure.
+    end_process : bool
+        False to return (or raise ``SystemExit``) instead, as a test calling it in-process
+        needs.
     """
     log = snakemake.log[0] if len(snakemake.log) else None
     threads = str(max(1, int(getattr(snakemake, "threads", 1) or 1)))
@@ -55,12 +66,16 @@ def run_step(snakemake, main):
     except OSError as error:  # the log itself cannot be written (a full disk)
         print(f"error: cannot write the log {log}: {error.strerror or error}", file=sys.__stderr__)
         sys.exit(1)
+    if code and log:
+        # Snakemake shows the log path; also say the one line on the console.
+        with open(log) as handle:
+            lines = handle.read().strip().splitlines()
+        print(lines[-1] if lines else "error", file=sys.stderr)
+    if end_process and hasattr(os, "fork"):
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
     if code:
-        if log:
-            # Snakemake shows the log path; also say the one line on the console.
-            with open(log) as handle:
-                lines = handle.read().strip().splitlines()
-            print(lines[-1] if lines else "error", file=sys.stderr)
         sys.exit(code)
 
 
