@@ -36,8 +36,9 @@ def run_step(snakemake, main, *, end_process=True):
     With ``end_process`` (as in every job), the job's process then ends at once with
     ``os._exit``, its status the step's: ``main`` ran in a child that wrote and closed every
     output, and this process has closed the log and flushed its streams, so the interpreter's
-    teardown of the modules the job imported has nothing left to do. It took 15 to 40 ms of
-    every job, 13 to 22% of a small estimate job's fixed cost (docs/results.md, "A job's fixed
+    teardown of the modules the job imported has nothing left to do. It took 17 to 45 ms of
+    every job (strace, and job scripts timed with and without), 13 to 22% of a small estimate
+    job's fixed cost (docs/results.md, "A job's fixed
     cost"). Where there is no ``fork`` the step runs in this process, which then ends as any
     other.
 

@@ -438,8 +438,8 @@ fn direction_bucket(d: &[f32; 3]) -> u8 {
         2
     };
     let (first, second) = ((axis + 1) % 3, (axis + 2) % 3);
-    // the quarter of [-a, a] that x falls in, by comparisons (a division was 8% of t's
-    // search on the paper's sphere); a bucket only groups rays into packets
+    // the quarter of [-a, a] that x falls in, by comparisons (the divisions had 8% of
+    // the samples of a profile of t's search on the paper's sphere); a bucket only groups rays into packets
     let half = 0.5 * a[axis];
     let cell = |x: f32| usize::from(x >= -half) + usize::from(x >= 0.0) + usize::from(x >= half);
     let face = 2 * axis + usize::from(d[axis] < 0.0);
